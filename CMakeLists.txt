@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.25)
+project(ilc-toolkit VERSION 0.1.0 DESCRIPTION "Error-tracking adaptive ILC for robot arms" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(SUNDIALS 6.4 REQUIRED COMPONENTS cvodes)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+include(CTest)
+
+add_subdirectory(lib)
+add_subdirectory(app)
+add_subdirectory(bench)
+if(BUILD_TESTING)
+  add_subdirectory(tests)
+  add_subdirectory(examples)
+endif()

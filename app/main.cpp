@@ -1,0 +1,47 @@
+// ilc: the toolkit's command-line program. `ilc --help` lists the subcommands.
+#include <CLI/CLI.hpp>
+#include <iostream>
+
+#include "simulate.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"ilc-toolkit: error-tracking adaptive iterative learning control for robot arms.\n"
+               "Exit codes: 0 success, 1 simulation failure, 2 bad input (usage, scenario, data)."};
+  app.require_subcommand(1);
+
+  ilc::app::SimulateOptions sim;
+  for (int i = 0; i < argc; ++i) sim.command_line += (i ? " " : "") + std::string(argv[i]);
+  CLI::App* s = app.add_subcommand(
+      "simulate",
+      "Run the iterations k = 0..K-1 of a scenario (default: the paper's Section V, embedded) for\n"
+      "one or both schemes, and write iterations.csv, signals_k<K>.csv, draws.csv, summary.json and\n"
+      "PNG plots to the output folder.");
+  s->add_option("scenario", sim.scenario, "Scenario YAML file (default: the embedded paper scenario)")
+      ->check(CLI::ExistingFile);
+  s->add_option("--scheme", sim.scheme, "error-tracking | initial-rectifying | both")
+      ->check(CLI::IsMember({"error-tracking", "initial-rectifying", "both"}))
+      ->capture_default_str();
+  s->add_option("--iterations", sim.iterations,
+                "Number of iterations K, run as k = 0..K-1 (default: the scenario's run.iterations; "
+                "the paper's run is 21)")
+      ->check(CLI::Range(1, 100000));
+  s->add_option("--seed", sim.seed, "Seed of the random draws (default: the scenario's run.seed)");
+  s->add_option("--out", sim.out, "Output folder (default: results/<scenario name>)");
+  s->add_flag("!--no-plots", sim.plots, "Do not make the PNG plots (gnuplot is then not needed)");
+  s->add_option("--replay", sim.replay,
+                "Replay the random numbers of a draws.csv exactly instead of drawing from the seed")
+      ->check(CLI::ExistingFile);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return 2;
+  }
+  if (s->parsed()) return ilc::app::simulate(sim);
+  return 2;
+}

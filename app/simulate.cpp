@@ -1,0 +1,97 @@
+#include "simulate.hpp"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "ilc/io/plots.hpp"
+#include "ilc/io/results.hpp"
+#include "ilc/sim/runner.hpp"
+#include "ilc/sim/scenario_yaml.hpp"
+
+namespace ilc::app {
+
+int simulate(const SimulateOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  Scenario s;
+  Draws draws;
+  std::vector<Scheme> schemes;
+  RunInfo info;
+  try {
+    s = o.scenario.empty() ? paper_scenario() : load_scenario_file(o.scenario);
+    info.scenario_source = o.scenario.empty() ? "embedded paper scenario" : o.scenario;
+    if (o.iterations) {
+      s.iterations = *o.iterations;
+      // Stored iterations beyond a shortened run are dropped (then the last two are kept).
+      s.store.erase(std::remove_if(s.store.begin(), s.store.end(),
+                                   [&](int k) { return k >= s.iterations; }),
+                    s.store.end());
+    }
+    if (o.seed) s.seed = *o.seed;
+    validate(s);
+    if (o.scheme == "both") schemes = {Scheme::kErrorTracking, Scheme::kInitialRectifying};
+    else if (o.scheme == "error-tracking") schemes = {Scheme::kErrorTracking};
+    else if (o.scheme == "initial-rectifying") schemes = {Scheme::kInitialRectifying};
+    else throw InputError("--scheme " + o.scheme + ": must be error-tracking, initial-rectifying or both");
+    if (o.replay.empty()) {
+      draws = draw_uniform(s.dof(), s.iterations, s.seed);
+      info.draws_source = "seed " + std::to_string(s.seed);
+    } else {
+      draws = read_draws_csv(o.replay, s.dof(), s.iterations);
+      info.draws_source = "replay " + o.replay;
+    }
+    if (o.plots && !gnuplot_available())
+      throw InputError("plots need gnuplot (apt-get install gnuplot-nox), or pass --no-plots");
+  } catch (const InputError& e) {
+    std::cerr << "ilc simulate: " << e.what() << "\n";
+    return 2;
+  }
+  const std::string out = o.out.empty() ? "results/" + s.name : o.out;
+  info.command_line = o.command_line;
+
+  const bool tty = isatty(STDERR_FILENO);
+  std::vector<RunResult> runs;
+  try {
+    for (Scheme scheme : schemes) {
+      runs.push_back(run_scheme(s, scheme, draws, [&](const IterationRecord& r, int total) {
+        std::fprintf(stderr, "%s%-18s k = %3d of %d  J = %.3e  steps = %ld%s",
+                     tty ? "\r" : "", to_string(r.scheme).c_str(), r.k, total - 1, r.J,
+                     r.stats.steps, tty ? "   " : "\n");
+        if (tty && r.k == total - 1) std::fputc('\n', stderr);
+      }));
+    }
+    info.wall_seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const auto files = write_results(out, s, draws, runs, info);
+    if (o.plots) write_plots(out, s, runs);
+  } catch (const SolverError& e) {
+    std::cerr << "\nilc simulate: simulation failed: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "\nilc simulate: " << e.what() << "\n";
+    return 1;
+  }
+
+  std::printf("scenario %s (%s), %d iterations, draws from %s\n", s.name.c_str(),
+              info.scenario_source.c_str(), s.iterations, info.draws_source.c_str());
+  for (const auto& run : runs) {
+    const IterationRecord& a = run.records.front();
+    const IterationRecord& b = run.records.back();
+    const double width = run.scheme == Scheme::kErrorTracking ? s.controller.gains.phi
+                                                              : s.controller.gains.nu;
+    std::printf("%-18s J_0 = %.3e  J_%d = %.3e  (%.1fx)  %.3f s\n", to_string(run.scheme).c_str(),
+                a.J, b.k, b.J, a.J / b.J, run.wall_seconds);
+    for (int j = 0; j < s.dof(); ++j)
+      std::printf("  joint %d at k = %d on [t_h, T]: max|q~| = %.3e (bound %.1e), max|dq~| = %.3e (bound %.1e)\n",
+                  j + 1, b.k, b.max_abs_q_err[j], width / s.controller.gains.alpha,
+                  b.max_abs_dq_err[j], 2 * width);
+  }
+  std::printf("results in %s\n", std::filesystem::absolute(out).string().c_str());
+  return 0;
+}
+
+}  // namespace ilc::app

@@ -1,0 +1,23 @@
+// `ilc simulate`: run the scenario's iterations for one or both schemes and write the outputs.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace ilc::app {
+
+struct SimulateOptions {
+  std::string scenario;          // empty: the embedded paper scenario
+  std::string scheme = "both";   // error-tracking | initial-rectifying | both
+  std::optional<int> iterations;
+  std::optional<unsigned long long> seed;
+  std::string out;               // empty: results/<scenario name>
+  bool plots = true;
+  std::string replay;            // draws.csv to replay instead of drawing from the seed
+  std::string command_line;
+};
+
+// Returns the exit code: 0 success, 1 simulation failure, 2 bad input.
+int simulate(const SimulateOptions& o);
+
+}  // namespace ilc::app

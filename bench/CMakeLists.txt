@@ -1,0 +1,5 @@
+# Benchmarks print figures; they are never timed unit tests. Run: build/bench/bench_paper
+add_executable(bench_paper bench_paper.cpp)
+target_link_libraries(bench_paper PRIVATE ilc::ilc)
+add_executable(bench_convergence bench_convergence.cpp)
+target_link_libraries(bench_convergence PRIVATE ilc::ilc)

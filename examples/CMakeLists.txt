@@ -1,0 +1,16 @@
+# Every example is run by CTest, so examples cannot rot.
+add_executable(hello_ilc hello_ilc/hello_ilc.cpp)
+target_link_libraries(hello_ilc PRIVATE ilc::ilc)
+add_test(NAME example.hello_ilc COMMAND hello_ilc)
+
+# The paper demo, as the README's first command runs it (plots included when gnuplot is there).
+find_program(GNUPLOT gnuplot)
+if(GNUPLOT)
+  set(ILC_EXAMPLE_PLOTS "")
+else()
+  set(ILC_EXAMPLE_PLOTS "--no-plots")
+endif()
+add_test(NAME example.paper_2link
+         COMMAND ilc simulate ${CMAKE_CURRENT_SOURCE_DIR}/paper_2link/scenario.yaml
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/paper_2link_out ${ILC_EXAMPLE_PLOTS})
+set_tests_properties(example.paper_2link PROPERTIES PASS_REGULAR_EXPRESSION "results in ")

@@ -1,0 +1,63 @@
+# The paper's Section V: the 2-link planar arm (43)-(44), (48) with random initial states (45),
+# alternating references (46)-(47), disturbances d1 = 0.5 r1 cos t, d2 = 0.5 r2 sin t, and the
+# paper's gains. This file is also the embedded default of `ilc simulate`.
+#   ilc simulate examples/paper_2link/scenario.yaml --out results/paper_2link
+name: paper_2link
+
+arm:                      # point masses at the link ends; theta = [(m1+m2) r1^2, m2 r2^2, m2 r1 r2]
+  type: planar_2link
+  m1: 0.5                 # kg
+  m2: 0.5                 # kg
+  r1: 1.0                 # m
+  r2: 0.8                 # m
+  g: 9.8                  # m/s^2
+
+references:               # q_d per joint; sinusoid: offset + amplitude * f(omega t + phase), f = cos|sin
+  schedule: alternating   # same (1 set) | alternating (2 sets: even k, odd k) | cycle (k mod #sets)
+  sets:
+    - - {type: sinusoid, amplitude: 0.5, omega: 3.141592653589793}   # (46) even k: 0.5 cos(pi t)
+      - {type: sinusoid, amplitude: 1.0, omega: 2.0}                 # (47) even k: cos(2 t)
+    - - {type: polynomial, coefficients: [1.2, -0.4, 0.1]}           # (46) odd k: 1.2 - 2t/5 + t^2/10
+      - {type: polynomial, coefficients: [1.0, 0.4, -0.1]}           # (47) odd k: 1 + 2t/5 - t^2/10
+
+initial_state:            # (45): x_j(0) = base_j + spread_j * r, r uniform on [0, 1] per iteration
+  q:  {base: [0.8, 0.82], spread: [0.1, 0.1]}
+  dq: {base: [0.05, 0.0], spread: [0.05, 0.05]}
+
+disturbance:              # d_j = amplitude_j * r_j(k) * f_j(omega_j t + phase_j), r_j uniform on [0, 1]
+  amplitude: [0.5, 0.5]
+  function: [cos, sin]
+  omega: [1.0, 1.0]
+  phase: [0.0, 0.0]
+  bound: [0.5, 0.5]       # d_{j,m} of (16), used by the Lyapunov functional (21)
+
+controller:               # (17)-(19) and (53)-(55)
+  mu: 5
+  gamma1: 1.2
+  gamma2: 0.6
+  # alpha is not given in the paper. 5 puts the sliding surface's time constant 1/alpha = 0.2 s
+  # at a third of t_h, so a residual z decays within the correction interval, and it keeps the
+  # loop's stiffness (alpha enters W through (11)) moderate; the tuner searches it.
+  alpha: 5
+  phi: 0.0005             # boundary layer of (8)
+  nu: 0.0005              # boundary layer of the initial-rectifying scheme
+  thetabar: 20            # projection bound of (18)
+  dbar: 5                 # projection bound of (19)
+  theta_in_control: saturated   # (17) with theta_k = sat(thetahat_k), as the proof uses; or unsaturated
+  rectify_regressor: sliding    # (53) with v = q_r' - alpha (q - q_r), the analogue of (11); or as-printed
+
+time:
+  T: 4                    # s
+  t_h: 0.6                # s
+  grid_step: 0.001        # s, storage grid of the learned signals (linear interpolation)
+
+solver:                   # CVODES BDF, Newton, dense linear solver
+  rtol: 1.0e-8
+  atol: 1.0e-10
+  max_step: 0             # 0: no limit
+  max_steps: 200000
+
+run:
+  iterations: 21          # k = 0..20, the paper's run
+  seed: 20190312
+  store: [19, 20]         # iterations whose full signals are written (figures 1-14, 16-29)

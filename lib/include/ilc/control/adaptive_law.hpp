@@ -1,0 +1,48 @@
+// The adaptive ILC laws shared by both schemes. The error-tracking scheme (7)-(19) and the
+// initial-rectifying scheme (53)-(55) are the same laws applied to a different tracked
+// trajectory q_r (q_d + q~* for the first, the rectified reference for the second) and a
+// different boundary-layer width (phi, nu). Each function below is one equation.
+#pragma once
+
+#include "ilc/core/types.hpp"
+
+namespace ilc {
+
+struct Gains {
+  double mu = 5.0;        // feedback gain of (17)
+  double gamma1 = 1.2;    // parameter learning gain of (18)
+  double gamma2 = 0.6;    // disturbance-bound learning gain of (19)
+  double alpha = 5.0;     // sliding-variable slope of (7); not given by the paper
+  double phi = 0.0005;    // boundary layer of the error-tracking scheme (8)
+  double nu = 0.0005;     // boundary layer of the initial-rectifying scheme (below (52))
+  double thetabar = 20.0; // projection bound of (18)
+  double dbar = 5.0;      // projection bound of (19)
+};
+
+// (7): z = q - q_r, dz = q' - q_r', s = dz + alpha z.
+void sliding_variable(const Vec& q, const Vec& dq, const Vec& qr, const Vec& dqr,
+                      double alpha, Vec& z, Vec& dz, Vec& s);
+
+// (8) componentwise, and sat_1(s/phi) used by (17).
+void boundary_layer(const Vec& s, double phi, Vec& s_phi, Vec& sat_s);
+
+// (11): q_z' = q_r' - alpha z, q_z'' = q_r'' - alpha dz, the regressor's v, v' in (15).
+void reference_velocity(const Vec& dqr, const Vec& ddqr, const Vec& z, const Vec& dz,
+                        double alpha, Vec& v, Vec& dv);
+
+// (18): thetahat_k = sat(thetahat_{k-1}) - gamma1 W^T s_phi; theta_k = sat_thetabar(thetahat_k).
+// theta_prev is the stored sat(thetahat_{k-1})(t).
+void parameter_update(const Vec& theta_prev, const Mat& W, const Vec& s_phi, double gamma1,
+                      double thetabar, Vec& thetahat, Vec& theta);
+
+// (19): d*_{j,k} = sat(d*_{j,k-1}) + gamma2 |s_phi_j|; dhat_{j,k} = sat_dbar(d*_{j,k}).
+// d_prev is the stored sat(d*_{k-1})(t).
+void disturbance_update(const Vec& d_prev, const Vec& s_phi, double gamma2, double dbar,
+                        Vec& dstar, Vec& dhat);
+
+// (17): tau = -mu s_phi + W theta - diag(dhat) sat_1(s/phi). The paper prints W thetahat_k;
+// the proof ((20), (24)) needs the saturated theta_k, which the caller passes by default.
+void control_law(const Vec& s_phi, const Mat& W, const Vec& theta, const Vec& dhat,
+                 const Vec& sat_s, double mu, Vec& tau);
+
+}  // namespace ilc

@@ -1,0 +1,40 @@
+// The arm model interface of (1): M(q) q'' + C(q, q') q' + G(q) = tau + d.
+// A model is immutable and shared between threads; every method writes into caller-owned
+// storage of the right size and allocates nothing, so it can run inside the integrator.
+#pragma once
+
+#include <string>
+
+#include "ilc/core/types.hpp"
+
+namespace ilc {
+
+class Manipulator {
+ public:
+  virtual ~Manipulator() = default;
+
+  virtual std::string name() const = 0;
+  virtual int dof() const = 0;         // n
+  virtual int num_params() const = 0;  // m, the length of theta in Property 2
+  virtual Vec theta() const = 0;       // the true parameter vector (dim m)
+
+  virtual void mass(const Vec& q, Mat& M) const = 0;                          // M(q), n x n
+  virtual void mass_dot(const Vec& q, const Vec& dq, Mat& Mdot) const = 0;   // dM/dt along q'
+  virtual void coriolis(const Vec& q, const Vec& dq, Mat& C) const = 0;      // Christoffel C
+  virtual void gravity(const Vec& q, Vec& G) const = 0;                       // G(q), n
+  // Property 2 (2): W(q, q', v, v') theta = M(q) v' + C(q, q') v + G(q); W is n x m.
+  virtual void regressor(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
+                         Mat& W) const = 0;
+
+  // M, C, G and W(q, q', v, v') at one state in one call, so a model can share work between
+  // them (the integrator's right-hand side needs all four). The default calls the four above.
+  virtual void dynamics(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv, Mat& M,
+                        Mat& C, Vec& G, Mat& W) const {
+    mass(q, M);
+    coriolis(q, dq, C);
+    gravity(q, G);
+    regressor(q, dq, v, dv, W);
+  }
+};
+
+}  // namespace ilc

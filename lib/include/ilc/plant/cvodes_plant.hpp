@@ -1,0 +1,54 @@
+// The plant integrator: SUNDIALS CVODES, BDF with Newton iterations and a dense direct linear
+// solver (difference-quotient Jacobian: an analytic one was measured not to pay on this loop,
+// about 200 Jacobians per iteration). Every SUNDIALS handle is owned here (RAII); every return
+// code is checked and turned into a SolverError naming the call, the flag and the time.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <vector>
+
+#include "ilc/core/types.hpp"
+#include "ilc/plant/ode_system.hpp"
+
+namespace ilc {
+
+struct SolverOptions {
+  double rtol = 1e-8;      // relative tolerance
+  double atol = 1e-10;     // absolute tolerance, every state component
+  double max_step = 0.0;   // 0: no limit
+  long max_steps = 200000; // per integrate() call; more is a SolverError
+  int max_order = 5;       // BDF order limit, 1..5
+};
+
+struct SolverStats {
+  long steps = 0, rhs_evals = 0, rhs_evals_jac = 0, err_test_fails = 0;
+  long nonlin_iters = 0, nonlin_conv_fails = 0, jac_evals = 0;
+};
+
+class CvodesPlant {
+ public:
+  // sample(i, t_i, x(t_i), q(t_i)) is called once for every grid point, in order; x and q come
+  // from CVODES's dense output between steps, so sampling does not shorten the steps.
+  using Sampler = std::function<void(int, double, const double*, const double*)>;
+
+  CvodesPlant(int state_dim, int quad_dim, const SolverOptions& options);
+  ~CvodesPlant();
+  CvodesPlant(CvodesPlant&&) noexcept;
+  CvodesPlant& operator=(CvodesPlant&&) noexcept;
+  CvodesPlant(const CvodesPlant&) = delete;
+  CvodesPlant& operator=(const CvodesPlant&) = delete;
+
+  // Integrates sys from x0 at grid.front() to grid.back(); quadratures start at 0.
+  // Throws SolverError on any CVODES failure.
+  void integrate(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
+                 const Sampler& sample);
+
+  SolverStats stats() const;  // of the last integrate()
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ilc

@@ -1,0 +1,37 @@
+// The random numbers of a run: per iteration k, 3n uniforms on [0, 1) in a fixed order,
+// r_1..r_n the disturbance scales of joints 1..n, then for each joint j the pair
+// (q_j(0), q_j'(0)) of (45). For the paper's arm that is r1, r2 (disturbances) and r3..r6 =
+// q1(0), q1'(0), q2(0), q2'(0), the paper's own numbering.
+//
+// Generator: one std::mt19937_64 seeded with the run's seed, consumed in that order for
+// k = 0, 1, ...; each uniform is (u64 >> 11) * 2^-53, so the numbers are the same with every
+// compiler and standard library.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ilc/core/types.hpp"
+#include "ilc/sim/scenario.hpp"
+
+namespace ilc {
+
+struct Draws {
+  int n = 0;               // joints
+  std::vector<Vec> r;      // r[k], length 3n
+  int iterations() const { return static_cast<int>(r.size()); }
+};
+
+Draws draw_uniform(int n, int iterations, std::uint64_t seed);
+
+// Initial state of (45) from one iteration's draws.
+void initial_state(const InitialStateSpec& spec, const Vec& r, Vec& q0, Vec& dq0);
+Vec disturbance_scales(const Vec& r, int n);
+
+// draws.csv: header k,r1..r{3n}; one row per iteration. Reading refuses a malformed file with
+// the row and column named.
+std::string draws_csv(const Draws& d);
+Draws read_draws_csv(const std::string& path, int n, int iterations);
+
+}  // namespace ilc

@@ -1,0 +1,76 @@
+// The iteration loop. One iteration is a pure function of (scenario, learned signals of k-1,
+// draws of k); run_scheme loops it for k = 0..K-1.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ilc/control/closed_loop.hpp"
+#include "ilc/plant/cvodes_plant.hpp"
+#include "ilc/sim/draws.hpp"
+#include "ilc/sim/scenario.hpp"
+
+namespace ilc {
+
+// Signals of one iteration on the grid, one row per grid point.
+struct SignalTable {
+  std::vector<std::string> columns;
+  Mat data;
+  int column(const std::string& name) const;  // throws std::out_of_range if absent
+};
+
+struct IterationRecord {
+  Scheme scheme = Scheme::kErrorTracking;
+  int k = 0;
+  Vec draws;                       // r1..r{3n} of this iteration
+  Vec q0, dq0;                     // its initial state
+  double J = 0.0;                  // max_t |s_phi_k(t)| (Euclidean), on the grid
+  Vec max_abs_q_err, max_abs_dq_err;  // per joint, max |q~|, |dq~| on [t_h, T]
+  Vec max_abs_s;                   // per joint, max |s| on [0, T] (claim (35))
+  Vec max_abs_tau;                 // per joint, max |tau| on [0, T]
+  double max_abs_theta = 0.0;      // max_{t,i} |theta_k,i(t)|
+  double max_dhat = 0.0;           // max_{t,j} dhat_{j,k}(t)
+  double ise_q = 0.0;              // int_0^T |q~|^2 dt (CVODES quadrature)
+  SolverStats stats;
+  double wall_seconds = 0.0;
+  // Lyapunov pieces on the grid, columns: V_k (12), int |theta_k - theta|^2,
+  // int sum_j (d_{j,m} - dhat_{j,k})^2, int s_phi^T s_phi. L_k = V + c1/(2 gamma1) + c2/(2 gamma2).
+  Mat lyapunov;
+  std::shared_ptr<const SignalTable> signals;  // only for stored iterations
+};
+
+// Runs the iterations of one scheme, keeping the learned signals between them.
+class SchemeRunner {
+ public:
+  SchemeRunner(const Scenario& s, Scheme scheme);
+
+  // Iteration k with draws r_k, from the learned signals now held; afterwards learned() holds
+  // those of iteration k.
+  IterationRecord run_iteration(int k, const Vec& r_k, bool keep_signals);
+
+  const LearnedSignals& learned() const { return prev_; }
+  const std::vector<double>& grid() const { return grid_; }
+
+ private:
+  Scenario s_;
+  std::shared_ptr<const Manipulator> model_;
+  ClosedLoop loop_;
+  CvodesPlant plant_;
+  std::vector<double> grid_;
+  LearnedSignals prev_, next_;
+};
+
+struct RunResult {
+  Scheme scheme = Scheme::kErrorTracking;
+  std::vector<IterationRecord> records;
+  double wall_seconds = 0.0;
+};
+
+using ProgressFn = std::function<void(const IterationRecord&, int total)>;
+
+RunResult run_scheme(const Scenario& s, Scheme scheme, const Draws& draws,
+                     const ProgressFn& progress = {});
+
+}  // namespace ilc

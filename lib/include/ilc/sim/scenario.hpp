@@ -1,0 +1,64 @@
+// A scenario holds everything one run needs. It is validated once (validate()), after which
+// every other part trusts it. The paper's Section V ships as examples/paper_2link/scenario.yaml
+// and is embedded in the library as the default.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ilc/control/closed_loop.hpp"
+#include "ilc/model/planar_2link.hpp"
+#include "ilc/plant/cvodes_plant.hpp"
+#include "ilc/plant/disturbance.hpp"
+#include "ilc/trajectory/reference.hpp"
+
+namespace ilc {
+
+struct ArmSpec {
+  std::string type = "planar_2link";
+  Planar2LinkParams planar_2link;
+};
+
+// (45): x_j(0) = base_j + spread_j r, r uniform on [0, 1], for q and q'.
+struct InitialStateSpec {
+  Vec q_base, q_spread, dq_base, dq_spread;
+};
+
+struct TimeSpec {
+  double T = 4.0;            // s, trial length
+  double t_h = 0.6;          // s, end of the initial-error correction interval
+  double grid_step = 0.001;  // s, spacing of the stored learned signals and of all records
+  int num_intervals() const;  // N = T / grid_step (validated to be a whole number)
+};
+
+struct Scenario {
+  std::string name = "scenario";
+  ArmSpec arm;
+  ReferenceSchedule references;
+  InitialStateSpec initial_state;
+  DisturbanceModel disturbance;
+  SchemeOptions controller;
+  TimeSpec time;
+  SolverOptions solver;
+  int iterations = 21;             // k = 0 .. iterations - 1
+  std::uint64_t seed = 1;
+  std::vector<int> store;          // iterations whose full signals are kept; empty: the last two
+
+  int dof() const;
+};
+
+// Throws InputError naming the field, the value and the rule broken.
+void validate(const Scenario& s);
+
+std::shared_ptr<const Manipulator> make_arm(const ArmSpec& spec);
+
+// The iterations whose signals are stored (scenario's list, or the last two).
+std::vector<int> stored_iterations(const Scenario& s);
+
+// The same scenario with rtol and atol ten times tighter and half the grid spacing: the
+// convergence check the README reports and the verifier uses.
+Scenario refined(const Scenario& s);
+
+}  // namespace ilc

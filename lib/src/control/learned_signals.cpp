@@ -1,0 +1,35 @@
+#include "ilc/control/learned_signals.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ilc {
+
+LearnedSignals::LearnedSignals(double T, int N, int m, int n)
+    : T_(T), N_(N), m_(m), n_(n),
+      theta_(static_cast<size_t>(N + 1) * m, 0.0),
+      d_(static_cast<size_t>(N + 1) * n, 0.0) {}
+
+void LearnedSignals::set(int i, const Vec& theta, const Vec& dhat) {
+  std::copy(theta.data(), theta.data() + m_, &theta_[static_cast<size_t>(i) * m_]);
+  std::copy(dhat.data(), dhat.data() + n_, &d_[static_cast<size_t>(i) * n_]);
+}
+
+void LearnedSignals::fill_theta(const Vec& theta0) {
+  for (int i = 0; i <= N_; ++i)
+    std::copy(theta0.data(), theta0.data() + m_, &theta_[static_cast<size_t>(i) * m_]);
+}
+
+void LearnedSignals::interpolate(double t, Vec& theta, Vec& dhat) const {
+  const double x = std::clamp(t / T_, 0.0, 1.0) * N_;
+  const int i = std::min(static_cast<int>(x), N_ - 1);
+  const double w = x - i;
+  const double* a = theta_sample(i);
+  const double* b = a + m_;
+  for (int r = 0; r < m_; ++r) theta[r] = a[r] + w * (b[r] - a[r]);
+  const double* c = d_sample(i);
+  const double* d = c + n_;
+  for (int j = 0; j < n_; ++j) dhat[j] = c[j] + w * (d[j] - c[j]);
+}
+
+}  // namespace ilc

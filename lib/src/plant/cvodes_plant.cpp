@@ -1,0 +1,173 @@
+#include "ilc/plant/cvodes_plant.hpp"
+
+#include <cvodes/cvodes.h>
+#include <nvector/nvector_serial.h>
+#include <sundials/sundials_context.h>
+#include <sunlinsol/sunlinsol_dense.h>
+#include <sunmatrix/sunmatrix_dense.h>
+
+#include <sstream>
+#include <string>
+
+namespace ilc {
+namespace {
+
+struct ContextDeleter {
+  void operator()(SUNContext c) const { SUNContext_Free(&c); }
+};
+struct VectorDeleter {
+  void operator()(N_Vector v) const { N_VDestroy(v); }
+};
+struct MatrixDeleter {
+  void operator()(SUNMatrix m) const { SUNMatDestroy(m); }
+};
+struct SolverDeleter {
+  void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
+};
+struct CvodeDeleter {
+  void operator()(void* mem) const { CVodeFree(&mem); }
+};
+
+using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDeleter>;
+using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
+using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
+using SolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter>;
+using CvodePtr = std::unique_ptr<void, CvodeDeleter>;
+
+}  // namespace
+
+struct CvodesPlant::Impl {
+  int nx = 0, nq = 0;
+  SolverOptions opt;
+  ContextPtr ctx;
+  VectorPtr y, yq, ytmp, yqtmp;
+  MatrixPtr A;
+  SolverPtr LS;
+  CvodePtr mem;
+  bool initialised = false;
+  OdeSystem* sys = nullptr;
+  std::string last_message;  // CVODES's own explanation of the last error
+
+  void check(int flag, const char* call, double t = 0.0) const {
+    if (flag >= 0) return;
+    std::ostringstream os;
+    os << "CVODES " << call << " failed at t = " << t << " with " << CVodeGetReturnFlagName(flag);
+    if (!last_message.empty()) os << ": " << last_message;
+    throw SolverError(os.str());
+  }
+
+  static int rhs(realtype t, N_Vector x, N_Vector xdot, void* ud) {
+    auto* self = static_cast<Impl*>(ud);
+    try {
+      return self->sys->rhs(t, N_VGetArrayPointer(x), N_VGetArrayPointer(xdot));
+    } catch (...) {
+      return -1;  // never let an exception cross the C library
+    }
+  }
+  static int quad(realtype t, N_Vector x, N_Vector qdot, void* ud) {
+    auto* self = static_cast<Impl*>(ud);
+    try {
+      return self->sys->quad_rhs(t, N_VGetArrayPointer(x), N_VGetArrayPointer(qdot));
+    } catch (...) {
+      return -1;
+    }
+  }
+  static void on_error(int, const char* module, const char* function, char* msg, void* ud) {
+    static_cast<Impl*>(ud)->last_message = std::string(module) + "::" + function + ": " + msg;
+  }
+};
+
+CvodesPlant::CvodesPlant(int state_dim, int quad_dim, const SolverOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  Impl& d = *impl_;
+  d.nx = state_dim;
+  d.nq = quad_dim;
+  d.opt = options;
+  SUNContext c = nullptr;
+  if (SUNContext_Create(nullptr, &c) != 0 || !c) throw SolverError("SUNContext_Create failed");
+  d.ctx.reset(c);
+  d.y.reset(N_VNew_Serial(d.nx, d.ctx.get()));
+  d.ytmp.reset(N_VNew_Serial(d.nx, d.ctx.get()));
+  if (d.nq > 0) {
+    d.yq.reset(N_VNew_Serial(d.nq, d.ctx.get()));
+    d.yqtmp.reset(N_VNew_Serial(d.nq, d.ctx.get()));
+  }
+  d.mem.reset(CVodeCreate(CV_BDF, d.ctx.get()));
+  d.A.reset(SUNDenseMatrix(d.nx, d.nx, d.ctx.get()));
+  d.LS.reset(SUNLinSol_Dense(d.y.get(), d.A.get(), d.ctx.get()));
+  if (!d.y || !d.ytmp || !d.mem || !d.A || !d.LS || (d.nq > 0 && (!d.yq || !d.yqtmp)))
+    throw SolverError("CVODES: allocation of the solver failed");
+  d.check(CVodeSetErrHandlerFn(d.mem.get(), &Impl::on_error, &d), "CVodeSetErrHandlerFn");
+}
+
+CvodesPlant::~CvodesPlant() = default;
+CvodesPlant::CvodesPlant(CvodesPlant&&) noexcept = default;
+CvodesPlant& CvodesPlant::operator=(CvodesPlant&&) noexcept = default;
+
+void CvodesPlant::integrate(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
+                            const Sampler& sample) {
+  Impl& d = *impl_;
+  if (sys.state_dim() != d.nx || sys.quad_dim() != d.nq)
+    throw SolverError("CvodesPlant: system dimensions differ from the plant's");
+  if (grid.size() < 2) throw SolverError("CvodesPlant: the grid needs at least two points");
+  d.sys = &sys;
+  d.last_message.clear();
+  void* mem = d.mem.get();
+  const double t0 = grid.front(), tend = grid.back();
+  std::copy(x0, x0 + d.nx, N_VGetArrayPointer(d.y.get()));
+  if (d.nq > 0) N_VConst(0.0, d.yq.get());
+
+  if (!d.initialised) {
+    d.check(CVodeInit(mem, &Impl::rhs, t0, d.y.get()), "CVodeInit", t0);
+    d.check(CVodeSetUserData(mem, &d), "CVodeSetUserData");
+    d.check(CVodeSetLinearSolver(mem, d.LS.get(), d.A.get()), "CVodeSetLinearSolver");
+    d.check(CVodeSStolerances(mem, d.opt.rtol, d.opt.atol), "CVodeSStolerances");
+    d.check(CVodeSetMaxOrd(mem, d.opt.max_order), "CVodeSetMaxOrd");
+    if (d.opt.max_step > 0) d.check(CVodeSetMaxStep(mem, d.opt.max_step), "CVodeSetMaxStep");
+    if (d.nq > 0) d.check(CVodeQuadInit(mem, &Impl::quad, d.yq.get()), "CVodeQuadInit");
+    d.initialised = true;
+  } else {
+    d.check(CVodeReInit(mem, t0, d.y.get()), "CVodeReInit", t0);
+    if (d.nq > 0) d.check(CVodeQuadReInit(mem, d.yq.get()), "CVodeQuadReInit");
+  }
+  d.check(CVodeSetStopTime(mem, tend), "CVodeSetStopTime");
+
+  const double* x = N_VGetArrayPointer(d.ytmp.get());
+  const double* q = d.nq > 0 ? N_VGetArrayPointer(d.yqtmp.get()) : nullptr;
+  sample(0, t0, N_VGetArrayPointer(d.y.get()), d.nq > 0 ? N_VGetArrayPointer(d.yq.get()) : nullptr);
+  const int n = static_cast<int>(grid.size());
+  int next = 1;
+  double t = t0;
+  long steps = 0;  // CVODES's own limit counts per call, and every call here is one step
+  while (next < n) {
+    if (++steps > d.opt.max_steps)
+      throw SolverError("CVODES took more than solver.max_steps = " + std::to_string(d.opt.max_steps) +
+                        " steps and reached only t = " + std::to_string(t) + " of " +
+                        std::to_string(tend) + " (too much work: raise max_steps or loosen rtol)");
+    d.check(CVode(mem, tend, d.y.get(), &t, CV_ONE_STEP), "CVode", t);
+    // Every grid point this step passed lies in [t - hlast, t], where dense output is valid.
+    while (next < n && grid[static_cast<size_t>(next)] <= t) {
+      const double ti = grid[static_cast<size_t>(next)];
+      d.check(CVodeGetDky(mem, ti, 0, d.ytmp.get()), "CVodeGetDky", ti);
+      if (d.nq > 0) d.check(CVodeGetQuadDky(mem, ti, 0, d.yqtmp.get()), "CVodeGetQuadDky", ti);
+      sample(next, ti, x, q);
+      ++next;
+    }
+  }
+}
+
+SolverStats CvodesPlant::stats() const {
+  SolverStats s;
+  void* mem = impl_->mem.get();
+  if (!impl_->initialised) return s;
+  CVodeGetNumSteps(mem, &s.steps);
+  CVodeGetNumRhsEvals(mem, &s.rhs_evals);
+  CVodeGetNumLinRhsEvals(mem, &s.rhs_evals_jac);
+  CVodeGetNumErrTestFails(mem, &s.err_test_fails);
+  CVodeGetNumNonlinSolvIters(mem, &s.nonlin_iters);
+  CVodeGetNumNonlinSolvConvFails(mem, &s.nonlin_conv_fails);
+  CVodeGetNumJacEvals(mem, &s.jac_evals);
+  return s;
+}
+
+}  // namespace ilc

@@ -1,0 +1,146 @@
+#include "ilc/sim/runner.hpp"
+
+#include <chrono>
+#include <cmath>
+
+namespace ilc {
+
+int SignalTable::column(const std::string& name) const {
+  for (size_t i = 0; i < columns.size(); ++i)
+    if (columns[i] == name) return static_cast<int>(i);
+  throw std::out_of_range("no signal column " + name);
+}
+
+namespace {
+
+std::vector<std::string> signal_columns(int n, int m) {
+  std::vector<std::string> c{"t"};
+  const char* per_joint[] = {"q", "dq", "qd", "dqd", "q_err", "q_err_star", "dq_err",
+                             "dq_err_star", "tau", "s", "s_phi", "dhat", "dist"};
+  for (const char* name : per_joint)
+    for (int j = 1; j <= n; ++j) c.push_back(std::string(name) + "_" + std::to_string(j));
+  for (int i = 1; i <= m; ++i) c.push_back("theta_" + std::to_string(i));
+  return c;
+}
+
+}  // namespace
+
+SchemeRunner::SchemeRunner(const Scenario& s, Scheme scheme)
+    : s_(s),
+      model_(make_arm(s.arm)),
+      loop_(model_, scheme, s.controller, s.disturbance, s.time.t_h),
+      plant_(2 * model_->dof(), ClosedLoop::kNumQuad, s.solver) {
+  const int N = s.time.num_intervals();
+  grid_.resize(static_cast<size_t>(N) + 1);
+  for (int i = 0; i <= N; ++i) grid_[static_cast<size_t>(i)] = s.time.T * i / N;
+  prev_ = LearnedSignals(s.time.T, N, model_->num_params(), model_->dof());  // thetahat_{-1} = 0
+  next_ = prev_;
+}
+
+IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_signals) {
+  const auto start = std::chrono::steady_clock::now();
+  const int n = model_->dof(), m = model_->num_params();
+  IterationRecord rec;
+  rec.scheme = loop_.scheme();
+  rec.k = k;
+  rec.draws = r_k;
+  initial_state(s_.initial_state, r_k, rec.q0, rec.dq0);
+
+  IterationInputs in;
+  in.k = k;
+  in.reference = &s_.references.set_for(k);
+  in.q0 = rec.q0;
+  in.dq0 = rec.dq0;
+  in.dist_scale = disturbance_scales(r_k, n);
+  loop_.begin_iteration(in, prev_);
+
+  rec.max_abs_q_err.setZero(n);
+  rec.max_abs_dq_err.setZero(n);
+  rec.max_abs_s.setZero(n);
+  rec.max_abs_tau.setZero(n);
+  const int rows = static_cast<int>(grid_.size());
+  rec.lyapunov.resize(rows, 4);
+  std::shared_ptr<SignalTable> sig;
+  if (keep_signals) {
+    sig = std::make_shared<SignalTable>();
+    sig->columns = signal_columns(n, m);
+    sig->data.resize(rows, static_cast<Eigen::Index>(sig->columns.size()));
+  }
+  const double t_h = s_.time.t_h;
+
+  std::vector<double> x0(static_cast<size_t>(2 * n));
+  std::copy(rec.q0.data(), rec.q0.data() + n, x0.begin());
+  std::copy(rec.dq0.data(), rec.dq0.data() + n, x0.begin() + n);
+
+  plant_.integrate(loop_, x0.data(), grid_, [&](int i, double t, const double* x, const double* q) {
+    for (int c = 0; c < 2 * n; ++c)
+      if (!std::isfinite(x[c]))
+        throw SolverError("the state became non-finite at t = " + std::to_string(t) +
+                          " in iteration " + std::to_string(k));
+    loop_.evaluate(t, x);
+    const ClosedLoopPoint& p = loop_.point();
+    next_.set(i, p.theta, p.dhat);
+    rec.J = std::max(rec.J, p.s_phi.norm());
+    rec.max_abs_s = rec.max_abs_s.cwiseMax(p.s.cwiseAbs());
+    rec.max_abs_tau = rec.max_abs_tau.cwiseMax(p.tau.cwiseAbs());
+    rec.max_abs_theta = std::max(rec.max_abs_theta, p.theta.cwiseAbs().maxCoeff());
+    rec.max_dhat = std::max(rec.max_dhat, p.dhat.maxCoeff());
+    if (t >= t_h) {
+      rec.max_abs_q_err = rec.max_abs_q_err.cwiseMax((p.q - p.qd).cwiseAbs());
+      rec.max_abs_dq_err = rec.max_abs_dq_err.cwiseMax((p.dq - p.dqd).cwiseAbs());
+    }
+    rec.lyapunov(i, 0) = loop_.lyapunov_v();
+    for (int c = 0; c < 3; ++c) rec.lyapunov(i, c + 1) = q[c];
+    if (i == rows - 1) rec.ise_q = q[3];
+    if (sig) {
+      auto row = sig->data.row(i);
+      int c = 0;
+      row[c++] = t;
+      auto put = [&](const Vec& v) {
+        for (int j = 0; j < v.size(); ++j) row[c++] = v[j];
+      };
+      put(p.q);
+      put(p.dq);
+      put(p.qd);
+      put(p.dqd);
+      put(p.q - p.qd);
+      put(p.qr - p.qd);
+      put(p.dq - p.dqd);
+      put(p.dqr - p.dqd);
+      put(p.tau);
+      put(p.s);
+      put(p.s_phi);
+      put(p.dhat);
+      put(p.dist);
+      put(p.theta);
+    }
+  });
+  std::swap(prev_, next_);
+  rec.stats = plant_.stats();
+  rec.signals = sig;
+  rec.wall_seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return rec;
+}
+
+RunResult run_scheme(const Scenario& s, Scheme scheme, const Draws& draws,
+                     const ProgressFn& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  if (draws.iterations() < s.iterations || draws.n != s.dof())
+    throw InputError("draws: have " + std::to_string(draws.iterations()) +
+                     " iterations of " + std::to_string(draws.n) + " joints, the run needs " +
+                     std::to_string(s.iterations) + " of " + std::to_string(s.dof()));
+  const std::vector<int> store = stored_iterations(s);
+  SchemeRunner runner(s, scheme);
+  RunResult out;
+  out.scheme = scheme;
+  for (int k = 0; k < s.iterations; ++k) {
+    const bool keep = std::find(store.begin(), store.end(), k) != store.end();
+    out.records.push_back(runner.run_iteration(k, draws.r[static_cast<size_t>(k)], keep));
+    if (progress) progress(out.records.back(), s.iterations);
+  }
+  out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+}  // namespace ilc

@@ -1,0 +1,162 @@
+#include "ilc/sim/scenario.hpp"
+
+#include <cmath>
+
+#include "ilc/io/csv.hpp"
+
+namespace ilc {
+namespace {
+
+[[noreturn]] void fail(const std::string& field, double value, const std::string& rule) {
+  std::string v;
+  append_number(v, value);  // shortest exact text: 0.0007, not 0.00069999999999999999
+  throw InputError("scenario: " + field + " = " + v + ": " + rule);
+}
+
+void finite(const std::string& field, double v) {
+  if (!std::isfinite(v)) fail(field, v, "must be a finite number");
+}
+void positive(const std::string& field, double v) {
+  finite(field, v);
+  if (!(v > 0)) fail(field, v, "must be > 0");
+}
+void non_negative(const std::string& field, double v) {
+  finite(field, v);
+  if (!(v >= 0)) fail(field, v, "must be >= 0");
+}
+void length(const std::string& field, Eigen::Index got, int n) {
+  if (got != n)
+    throw InputError("scenario: " + field + " has " + std::to_string(got) +
+                     " entries: must have one per joint (" + std::to_string(n) + ")");
+}
+void each_finite(const std::string& field, const Vec& v, int n) {
+  length(field, v.size(), n);
+  for (Eigen::Index i = 0; i < v.size(); ++i) finite(field + "[" + std::to_string(i) + "]", v[i]);
+}
+
+}  // namespace
+
+int TimeSpec::num_intervals() const { return static_cast<int>(std::llround(T / grid_step)); }
+
+int Scenario::dof() const { return arm.type == "planar_2link" ? 2 : 0; }
+
+void validate(const Scenario& s) {
+  if (s.arm.type != "planar_2link")
+    throw InputError("scenario: arm.type = " + s.arm.type + ": must be planar_2link");
+  const auto& a = s.arm.planar_2link;
+  positive("arm.m1", a.m1);
+  positive("arm.m2", a.m2);
+  positive("arm.r1", a.r1);
+  positive("arm.r2", a.r2);
+  non_negative("arm.g", a.g);
+  const int n = s.dof();
+
+  const auto& R = s.references;
+  const size_t need = R.kind == ReferenceSchedule::Kind::kSame ? 1 : 2;
+  if (R.kind != ReferenceSchedule::Kind::kCycle && R.sets.size() != need)
+    throw InputError("scenario: references.sets has " + std::to_string(R.sets.size()) +
+                     " sets: schedule '" +
+                     (R.kind == ReferenceSchedule::Kind::kSame ? "same" : "alternating") +
+                     "' needs exactly " + std::to_string(need));
+  if (R.sets.empty()) throw InputError("scenario: references.sets is empty: needs at least one set");
+  for (size_t k = 0; k < R.sets.size(); ++k) {
+    const std::string f = "references.sets[" + std::to_string(k) + "]";
+    length(f, static_cast<Eigen::Index>(R.sets[k].size()), n);
+    for (size_t j = 0; j < R.sets[k].size(); ++j) {
+      const auto& r = R.sets[k][j];
+      const std::string g = f + "[" + std::to_string(j) + "]";
+      if (r.kind == JointReference::Kind::kSinusoid) {
+        finite(g + ".offset", r.offset);
+        finite(g + ".amplitude", r.amplitude);
+        finite(g + ".omega", r.omega);
+        finite(g + ".phase", r.phase);
+      } else {
+        if (r.coefficients.empty())
+          throw InputError("scenario: " + g + ".coefficients is empty: needs at least one");
+        for (size_t i = 0; i < r.coefficients.size(); ++i)
+          finite(g + ".coefficients[" + std::to_string(i) + "]", r.coefficients[i]);
+      }
+    }
+  }
+
+  const auto& I = s.initial_state;
+  each_finite("initial_state.q.base", I.q_base, n);
+  each_finite("initial_state.q.spread", I.q_spread, n);
+  each_finite("initial_state.dq.base", I.dq_base, n);
+  each_finite("initial_state.dq.spread", I.dq_spread, n);
+  for (int j = 0; j < n; ++j) {
+    non_negative("initial_state.q.spread[" + std::to_string(j) + "]", I.q_spread[j]);
+    non_negative("initial_state.dq.spread[" + std::to_string(j) + "]", I.dq_spread[j]);
+  }
+
+  const auto& D = s.disturbance;
+  length("disturbance.amplitude", static_cast<Eigen::Index>(D.joints.size()), n);
+  each_finite("disturbance.bound", D.bound, n);
+  for (int j = 0; j < n; ++j) {
+    const std::string js = "[" + std::to_string(j) + "]";
+    finite("disturbance.amplitude" + js, D.joints[static_cast<size_t>(j)].amplitude);
+    finite("disturbance.omega" + js, D.joints[static_cast<size_t>(j)].omega);
+    finite("disturbance.phase" + js, D.joints[static_cast<size_t>(j)].phase);
+    if (D.bound[j] < std::abs(D.joints[static_cast<size_t>(j)].amplitude))
+      fail("disturbance.bound" + js, D.bound[j],
+           "must be >= |disturbance.amplitude" + js + "|, the largest |d_j| the model produces");
+  }
+
+  const Gains& g = s.controller.gains;
+  positive("controller.mu", g.mu);
+  positive("controller.gamma1", g.gamma1);
+  positive("controller.gamma2", g.gamma2);
+  positive("controller.alpha", g.alpha);
+  positive("controller.phi", g.phi);
+  positive("controller.nu", g.nu);
+  positive("controller.thetabar", g.thetabar);
+  positive("controller.dbar", g.dbar);
+
+  const TimeSpec& t = s.time;
+  positive("time.T", t.T);
+  positive("time.t_h", t.t_h);
+  if (!(t.t_h < t.T)) fail("time.t_h", t.t_h, "must be < time.T");
+  positive("time.grid_step", t.grid_step);
+  if (t.grid_step > t.t_h) fail("time.grid_step", t.grid_step, "must be <= time.t_h");
+  const double N = t.T / t.grid_step;
+  if (std::abs(N - std::round(N)) > 1e-9 * N)
+    fail("time.grid_step", t.grid_step, "must divide time.T into a whole number of intervals");
+  if (N > 1e7) fail("time.grid_step", t.grid_step, "gives more than 1e7 grid intervals");
+
+  const SolverOptions& o = s.solver;
+  positive("solver.rtol", o.rtol);
+  if (!(o.rtol < 1)) fail("solver.rtol", o.rtol, "must be < 1");
+  positive("solver.atol", o.atol);
+  non_negative("solver.max_step", o.max_step);
+  if (o.max_steps < 1) fail("solver.max_steps", static_cast<double>(o.max_steps), "must be >= 1");
+  if (o.max_order < 1 || o.max_order > 5)
+    fail("solver.max_order", o.max_order, "must be in 1..5 (BDF)");
+
+  if (s.iterations < 1 || s.iterations > 100000)
+    fail("run.iterations", s.iterations, "must be in 1..100000");
+  for (int k : s.store)
+    if (k < 0 || k >= s.iterations)
+      fail("run.store", k, "must name iterations in 0.." + std::to_string(s.iterations - 1));
+}
+
+std::shared_ptr<const Manipulator> make_arm(const ArmSpec& spec) {
+  if (spec.type == "planar_2link") return std::make_shared<Planar2Link>(spec.planar_2link);
+  throw InputError("scenario: arm.type = " + spec.type + ": must be planar_2link");
+}
+
+std::vector<int> stored_iterations(const Scenario& s) {
+  if (!s.store.empty()) return s.store;
+  std::vector<int> v;
+  for (int k = std::max(0, s.iterations - 2); k < s.iterations; ++k) v.push_back(k);
+  return v;
+}
+
+Scenario refined(const Scenario& s) {
+  Scenario r = s;
+  r.solver.rtol /= 10;
+  r.solver.atol /= 10;
+  r.time.grid_step /= 2;
+  return r;
+}
+
+}  // namespace ilc

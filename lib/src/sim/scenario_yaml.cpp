@@ -1,0 +1,266 @@
+#include "ilc/sim/scenario_yaml.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <set>
+#include <sstream>
+
+namespace ilc {
+namespace {
+
+// A YAML node with the dotted path that leads to it, for messages.
+struct Field {
+  YAML::Node node;
+  std::string path;
+
+  [[noreturn]] void fail(const std::string& rule) const {
+    throw InputError("scenario: " + path + ": " + rule);
+  }
+  [[noreturn]] void fail_value(const std::string& value, const std::string& rule) const {
+    throw InputError("scenario: " + path + " = " + value + ": " + rule);
+  }
+  YAML::Node get(const std::string& key) const {
+    const YAML::Node& c = node;  // const access never inserts
+    return c[key];
+  }
+  bool has(const std::string& key) const {
+    const YAML::Node n = get(key);
+    return n.IsDefined() && !n.IsNull();
+  }
+  Field at(const std::string& key) const {
+    Field f{get(key), path.empty() ? key : path + "." + key};
+    if (!f.node.IsDefined() || f.node.IsNull()) f.fail("missing field");
+    return f;
+  }
+  Field at(size_t i) const {
+    const YAML::Node& c = node;
+    return {c[i], path + "[" + std::to_string(i) + "]"};
+  }
+
+  void map_with(const std::set<std::string>& allowed) const {
+    if (!node.IsMap()) fail("must be a mapping with keys " + join(allowed));
+    for (const auto& kv : node) {
+      const std::string k = kv.first.as<std::string>();
+      if (!allowed.count(k))
+        throw InputError("scenario: " + (path.empty() ? k : path + "." + k) +
+                         ": unknown key (allowed here: " + join(allowed) + ")");
+    }
+  }
+  size_t seq() const {
+    if (!node.IsSequence()) fail("must be a list");
+    return node.size();
+  }
+  std::string str() const {
+    if (!node.IsScalar()) fail("must be a single value");
+    return node.as<std::string>();
+  }
+  double num() const {
+    if (!node.IsScalar()) fail("must be a number");
+    const std::string s = node.as<std::string>();
+    static const std::set<std::string> nans{".nan", ".NaN", ".NAN", "nan", "NaN"};
+    if (nans.count(s)) fail_value(s, "must be a finite number");
+    try {
+      size_t used = 0;
+      const double v = std::stod(s, &used);
+      if (used != s.size()) throw std::invalid_argument(s);
+      return v;
+    } catch (const std::exception&) {
+      try {
+        return node.as<double>();  // YAML spellings such as .inf
+      } catch (const YAML::Exception&) {
+        fail_value("'" + s + "'", "must be a number");
+      }
+    }
+  }
+  long integer() const {
+    const double v = num();
+    if (v != std::floor(v) || std::abs(v) > 9e15) fail_value(str(), "must be a whole number");
+    return static_cast<long>(v);
+  }
+  Vec vec() const {
+    const size_t n = seq();
+    Vec v(static_cast<Eigen::Index>(n));
+    for (size_t i = 0; i < n; ++i) v[static_cast<Eigen::Index>(i)] = at(i).num();
+    return v;
+  }
+  std::string choice(const std::set<std::string>& allowed) const {
+    const std::string s = str();
+    if (!allowed.count(s)) fail_value("'" + s + "'", "must be one of " + join(allowed));
+    return s;
+  }
+  static std::string join(const std::set<std::string>& s) {
+    std::string r;
+    for (const auto& x : s) r += (r.empty() ? "" : ", ") + x;
+    return r;
+  }
+};
+
+JointReference parse_joint_reference(const Field& f) {
+  JointReference r;
+  if (!f.node.IsMap()) f.fail("must be a mapping with a 'type'");
+  const std::string type = f.at("type").choice({"sinusoid", "polynomial"});
+  if (type == "sinusoid") {
+    f.map_with({"type", "offset", "amplitude", "omega", "phase", "function"});
+    r.kind = JointReference::Kind::kSinusoid;
+    if (f.has("offset")) r.offset = f.at("offset").num();
+    r.amplitude = f.at("amplitude").num();
+    r.omega = f.at("omega").num();
+    if (f.has("phase")) r.phase = f.at("phase").num();
+    if (f.has("function")) r.use_sin = f.at("function").choice({"cos", "sin"}) == "sin";
+  } else {
+    f.map_with({"type", "coefficients"});
+    r.kind = JointReference::Kind::kPolynomial;
+    const Vec c = f.at("coefficients").vec();
+    r.coefficients.assign(c.data(), c.data() + c.size());
+  }
+  return r;
+}
+
+void parse_references(const Field& f, ReferenceSchedule& R) {
+  f.map_with({"schedule", "sets"});
+  const std::string kind = f.at("schedule").choice({"same", "alternating", "cycle"});
+  R.kind = kind == "same"          ? ReferenceSchedule::Kind::kSame
+           : kind == "alternating" ? ReferenceSchedule::Kind::kAlternating
+                                   : ReferenceSchedule::Kind::kCycle;
+  const Field sets = f.at("sets");
+  R.sets.clear();
+  for (size_t k = 0; k < sets.seq(); ++k) {
+    const Field set = sets.at(k);
+    ReferenceSet rs;
+    for (size_t j = 0; j < set.seq(); ++j) rs.push_back(parse_joint_reference(set.at(j)));
+    R.sets.push_back(rs);
+  }
+}
+
+void parse_disturbance(const Field& f, DisturbanceModel& D) {
+  f.map_with({"amplitude", "function", "omega", "phase", "bound"});
+  const Vec amp = f.at("amplitude").vec();
+  const Vec om = f.at("omega").vec();
+  const Vec ph = f.has("phase") ? f.at("phase").vec() : Vec::Zero(amp.size());
+  const Field fn = f.at("function");
+  const size_t n = static_cast<size_t>(amp.size());
+  for (const auto& [name, v] : {std::pair{"omega", om}, std::pair{"phase", ph}})
+    if (static_cast<size_t>(v.size()) != n)
+      throw InputError("scenario: disturbance." + std::string(name) + " has " +
+                       std::to_string(v.size()) + " entries: must match disturbance.amplitude (" +
+                       std::to_string(n) + ")");
+  if (fn.seq() != n)
+    throw InputError("scenario: disturbance.function has " + std::to_string(fn.seq()) +
+                     " entries: must match disturbance.amplitude (" + std::to_string(n) + ")");
+  D.joints.clear();
+  for (size_t j = 0; j < n; ++j) {
+    const auto i = static_cast<Eigen::Index>(j);
+    D.joints.push_back({amp[i], om[i], ph[i], fn.at(j).choice({"cos", "sin"}) == "sin"});
+  }
+  D.bound = f.at("bound").vec();
+}
+
+}  // namespace
+
+Scenario parse_scenario(const std::string& yaml_text, const std::string& source) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yaml_text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ": not valid YAML: " + e.what());
+  }
+  try {
+    const Field top{root, ""};
+    top.map_with({"name", "arm", "references", "initial_state", "disturbance", "controller",
+                  "time", "solver", "run"});
+    Scenario s;
+    if (top.has("name")) s.name = top.at("name").str();
+
+    const Field arm = top.at("arm");
+    arm.map_with({"type", "m1", "m2", "r1", "r2", "g"});
+    s.arm.type = arm.at("type").choice({"planar_2link"});
+    auto& p = s.arm.planar_2link;
+    p.m1 = arm.at("m1").num();
+    p.m2 = arm.at("m2").num();
+    p.r1 = arm.at("r1").num();
+    p.r2 = arm.at("r2").num();
+    p.g = arm.at("g").num();
+
+    parse_references(top.at("references"), s.references);
+
+    const Field init = top.at("initial_state");
+    init.map_with({"q", "dq"});
+    for (const char* key : {"q", "dq"}) {
+      const Field f = init.at(key);
+      f.map_with({"base", "spread"});
+      const bool is_q = std::string(key) == "q";
+      (is_q ? s.initial_state.q_base : s.initial_state.dq_base) = f.at("base").vec();
+      (is_q ? s.initial_state.q_spread : s.initial_state.dq_spread) = f.at("spread").vec();
+    }
+
+    parse_disturbance(top.at("disturbance"), s.disturbance);
+
+    const Field c = top.at("controller");
+    c.map_with({"mu", "gamma1", "gamma2", "alpha", "phi", "nu", "thetabar", "dbar",
+                "theta_in_control", "rectify_regressor"});
+    Gains& g = s.controller.gains;
+    g.mu = c.at("mu").num();
+    g.gamma1 = c.at("gamma1").num();
+    g.gamma2 = c.at("gamma2").num();
+    g.alpha = c.at("alpha").num();
+    g.phi = c.at("phi").num();
+    g.nu = c.at("nu").num();
+    g.thetabar = c.at("thetabar").num();
+    g.dbar = c.at("dbar").num();
+    if (c.has("theta_in_control"))
+      s.controller.saturated_theta_in_control =
+          c.at("theta_in_control").choice({"saturated", "unsaturated"}) == "saturated";
+    if (c.has("rectify_regressor"))
+      s.controller.rectify_regressor_as_printed =
+          c.at("rectify_regressor").choice({"sliding", "as-printed"}) == "as-printed";
+
+    const Field t = top.at("time");
+    t.map_with({"T", "t_h", "grid_step"});
+    s.time.T = t.at("T").num();
+    s.time.t_h = t.at("t_h").num();
+    s.time.grid_step = t.at("grid_step").num();
+
+    if (top.has("solver")) {
+      const Field o = top.at("solver");
+      o.map_with({"rtol", "atol", "max_step", "max_steps", "max_order"});
+      if (o.has("rtol")) s.solver.rtol = o.at("rtol").num();
+      if (o.has("atol")) s.solver.atol = o.at("atol").num();
+      if (o.has("max_step")) s.solver.max_step = o.at("max_step").num();
+      if (o.has("max_steps")) s.solver.max_steps = o.at("max_steps").integer();
+      if (o.has("max_order")) s.solver.max_order = static_cast<int>(o.at("max_order").integer());
+    }
+
+    const Field run = top.at("run");
+    run.map_with({"iterations", "seed", "store"});
+    s.iterations = static_cast<int>(std::clamp(run.at("iterations").integer(), -1L, 1000000L));
+    const long seed = run.at("seed").integer();
+    if (seed < 0) run.at("seed").fail_value(std::to_string(seed), "must be >= 0");
+    s.seed = static_cast<std::uint64_t>(seed);
+    if (run.has("store")) {
+      const Field st = run.at("store");
+      s.store.clear();
+      for (size_t i = 0; i < st.seq(); ++i) s.store.push_back(static_cast<int>(st.at(i).integer()));
+    }
+    validate(s);
+    return s;
+  } catch (const InputError& e) {
+    throw InputError(source + ": " + e.what());
+  } catch (const YAML::Exception& e) {
+    throw InputError(source + ": " + e.what());
+  }
+}
+
+Scenario load_scenario_file(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path + ": cannot open the scenario file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scenario(ss.str(), path);
+}
+
+Scenario paper_scenario() { return parse_scenario(paper_scenario_yaml(), "embedded paper scenario"); }
+
+}  // namespace ilc

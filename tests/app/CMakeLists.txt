@@ -1,0 +1,9 @@
+foreach(name scenario cli end_to_end)
+  add_executable(test_app_${name} test_${name}.cpp)
+  target_link_libraries(test_app_${name} PRIVATE ilc::ilc Boost::unit_test_framework)
+  target_compile_definitions(test_app_${name} PRIVATE
+    ILC_BINARY="$<TARGET_FILE:ilc>"
+    ILC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  add_test(NAME app.${name} COMMAND test_app_${name})
+endforeach()
+add_dependencies(test_app_cli ilc)

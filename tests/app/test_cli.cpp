@@ -1,0 +1,159 @@
+// The ilc program as a user meets it: help, exit codes (0 success, 1 simulation failure,
+// 2 bad input), the files it writes, nothing half-written on failure, exact replay.
+#define BOOST_TEST_MODULE cli
+#include <sys/wait.h>
+
+#include <boost/test/unit_test.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "ilc/sim/scenario_yaml.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Result run(const std::string& args) {
+  Result r;
+  const std::string cmd = std::string(ILC_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  BOOST_REQUIRE(p);
+  char buf[4096];
+  for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) r.output.append(buf, n);
+  const int status = pclose(p);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+// A fresh folder per test under the system temp dir.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    path = fs::temp_directory_path() /
+           ("ilc_cli_" + std::to_string(getpid()) + "_" +
+            boost::unit_test::framework::current_test_case().p_name.get());
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+  std::string file(const std::string& name, const std::string& text) const {
+    const fs::path f = path / name;
+    std::ofstream(f) << text;
+    return f.string();
+  }
+  std::string operator/(const std::string& name) const { return (path / name).string(); }
+};
+
+std::string paper_with(const std::string& from, const std::string& to) {
+  std::string y = ilc::paper_scenario_yaml();
+  const size_t start = y.find(from);
+  BOOST_REQUIRE(start != std::string::npos);
+  return y.substr(0, start) + to + y.substr(y.find('\n', start));
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+// iterations.csv without its last column (wall time differs between runs).
+std::string without_wall_time(const std::string& csv) {
+  std::stringstream in(csv), out;
+  for (std::string line; std::getline(in, line);) out << line.substr(0, line.rfind(',')) << "\n";
+  return out.str();
+}
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(help_explains_every_option) {
+  Result top = run("--help");
+  BOOST_TEST(top.code == 0);
+  BOOST_TEST(contains(top.output, "simulate"));
+  Result sim = run("simulate --help");
+  BOOST_TEST(sim.code == 0);
+  for (const char* opt : {"--scheme", "--iterations", "--seed", "--out", "--no-plots", "--replay"})
+    BOOST_TEST(contains(sim.output, opt), "help lacks " << opt);
+}
+
+BOOST_AUTO_TEST_CASE(usage_errors_exit_2) {
+  BOOST_TEST(run("").code == 2);
+  BOOST_TEST(run("frobnicate").code == 2);
+  BOOST_TEST(run("simulate --scheme sideways --no-plots").code == 2);
+  BOOST_TEST(run("simulate --iterations 0 --no-plots").code == 2);
+  BOOST_TEST(run("simulate /no/such/scenario.yaml --no-plots").code == 2);
+}
+
+BOOST_AUTO_TEST_CASE(bad_scenario_exits_2_naming_the_field_and_writes_nothing) {
+  TempDir d;
+  const std::string bad = d.file("bad.yaml", paper_with("  phi: 0.0005", "  phi: -0.5"));
+  Result r = run("simulate " + bad + " --no-plots --out " + (d / "out"));
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(contains(r.output, "controller.phi = -0.5: must be > 0"), r.output);
+  BOOST_TEST(!fs::exists(d / "out"));
+  const std::string th = d.file("th.yaml", paper_with("  t_h: 0.6", "  t_h: 4.0"));
+  r = run("simulate " + th + " --no-plots --out " + (d / "out"));
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(contains(r.output, "time.t_h = 4: must be < time.T"), r.output);
+}
+
+BOOST_AUTO_TEST_CASE(solver_failure_exits_1_and_leaves_no_file) {
+  TempDir d;
+  // 20 steps cannot cover a 4 s trial.
+  const std::string s = d.file("s.yaml", paper_with("  max_steps: 200000", "  max_steps: 20"));
+  Result r = run("simulate " + s + " --no-plots --out " + (d / "out"));
+  BOOST_TEST(r.code == 1);
+  BOOST_TEST(contains(r.output, "more than solver.max_steps = 20 steps"), r.output);
+  BOOST_TEST((!fs::exists(d / "out") || fs::is_empty(d / "out")));
+}
+
+BOOST_AUTO_TEST_CASE(short_run_writes_every_output_atomically) {
+  TempDir d;
+  Result r = run("simulate --iterations 3 --no-plots --out " + (d / "out"));
+  BOOST_REQUIRE_MESSAGE(r.code == 0, r.output);
+  for (const char* f : {"iterations.csv", "draws.csv", "signals_k1.csv", "signals_k2.csv", "summary.json"})
+    BOOST_TEST(fs::exists(fs::path(d / "out") / f), "missing " << f);
+  for (const auto& e : fs::directory_iterator(d / "out"))
+    BOOST_TEST(e.path().filename().string()[0] != '.', "temporary file left: " << e.path());
+  const std::string it = read(d / "out/iterations.csv");
+  BOOST_TEST(it.rfind("scheme,k,J,max_abs_q_err_1,max_abs_q_err_2,max_abs_dq_err_1,max_abs_dq_err_2,"
+                      "max_abs_tau_1,max_abs_tau_2,steps,rhs_evals", 0) == 0);
+  BOOST_TEST(std::count(it.begin(), it.end(), '\n') == 1 + 2 * 3);  // header, 2 schemes x 3
+  BOOST_TEST(read(d / "out/draws.csv").rfind("k,r1,r2,r3,r4,r5,r6\n", 0) == 0);
+  BOOST_TEST(contains(read(d / "out/summary.json"), "\"seed\": 20190312"));
+}
+
+BOOST_AUTO_TEST_CASE(replay_is_exact_and_seed_changes_the_draws) {
+  TempDir d;
+  BOOST_REQUIRE(run("simulate --iterations 3 --no-plots --scheme error-tracking --out " + (d / "a")).code == 0);
+  Result r = run("simulate --iterations 3 --no-plots --scheme error-tracking --seed 999 --replay " +
+                 (d / "a/draws.csv") + " --out " + (d / "b"));
+  BOOST_REQUIRE_MESSAGE(r.code == 0, r.output);
+  BOOST_TEST(without_wall_time(read(d / "a/iterations.csv")) == without_wall_time(read(d / "b/iterations.csv")));
+  BOOST_TEST(read(d / "a/signals_k2.csv") == read(d / "b/signals_k2.csv"));
+  BOOST_REQUIRE(run("simulate --iterations 3 --no-plots --scheme error-tracking --seed 999 --out " + (d / "c")).code == 0);
+  BOOST_TEST(read(d / "a/draws.csv") != read(d / "c/draws.csv"));
+}
+
+BOOST_AUTO_TEST_CASE(malformed_replay_file_exits_2_naming_row_and_column) {
+  TempDir d;
+  const std::string f = d.file("draws.csv", "k,r1,r2,r3,r4,r5,r6\n0,0.1,0.2,0.3,0.4,0.5,0.6\n1,0.1,nan,0.3,0.4,0.5,0.6\n");
+  Result r = run("simulate --iterations 2 --no-plots --replay " + f + " --out " + (d / "out"));
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(contains(r.output, "row 3, column r2"), r.output);
+  const std::string g = d.file("short.csv", "k,r1,r2,r3,r4,r5,r6\n0,0.1,0.2,0.3,0.4,0.5,1.5\n");
+  r = run("simulate --iterations 1 --no-plots --replay " + g + " --out " + (d / "out"));
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(contains(r.output, "row 2, column r6"), r.output);
+}

@@ -1,0 +1,61 @@
+// The paper scenario end to end: the error-tracking scheme learns (J_k falls), and a run is
+// reproducible from its seed alone.
+#define BOOST_TEST_MODULE end_to_end
+#include <boost/test/unit_test.hpp>
+
+#include "ilc/sim/runner.hpp"
+#include "ilc/sim/scenario_yaml.hpp"
+
+using namespace ilc;
+
+BOOST_AUTO_TEST_CASE(error_tracking_J_falls_fivefold_over_the_paper_run) {
+  const Scenario s = paper_scenario();
+  const RunResult r = run_scheme(s, Scheme::kErrorTracking, draw_uniform(s.dof(), s.iterations, s.seed));
+  BOOST_REQUIRE_EQUAL(r.records.size(), 21u);
+  const double J0 = r.records.front().J, J20 = r.records.back().J;
+  BOOST_TEST_MESSAGE("J_0 = " << J0 << ", J_20 = " << J20 << ", ratio " << J0 / J20);
+  // The acceptance criterion; J_k need not fall monotonically (references alternate).
+  BOOST_TEST(J20 * 5 <= J0);
+  for (const auto& rec : r.records) {
+    BOOST_TEST(std::isfinite(rec.J));
+    BOOST_TEST(rec.max_abs_tau.allFinite());
+  }
+}
+
+BOOST_AUTO_TEST_CASE(same_seed_same_metrics_other_seed_other_draws) {
+  Scenario s = paper_scenario();
+  s.iterations = 3;
+  s.store = {2};
+  const auto once = [&](std::uint64_t seed) {
+    return run_scheme(s, Scheme::kInitialRectifying, draw_uniform(s.dof(), s.iterations, seed));
+  };
+  const RunResult a = once(7), b = once(7), c = once(8);
+  for (size_t k = 0; k < a.records.size(); ++k) {
+    BOOST_TEST((a.records[k].draws == b.records[k].draws));  // Eigen: compare whole, as one bool
+    BOOST_TEST(a.records[k].J == b.records[k].J);  // bit-identical, not close
+    BOOST_TEST((a.records[k].max_abs_q_err == b.records[k].max_abs_q_err));  // Eigen: compare whole, as one bool
+    BOOST_TEST(a.records[k].stats.steps == b.records[k].stats.steps);
+    BOOST_TEST((a.records[k].draws != c.records[k].draws));  // Eigen: compare whole, as one bool
+    BOOST_TEST(a.records[k].J != c.records[k].J);
+  }
+  BOOST_TEST((a.records[2].signals->data == b.records[2].signals->data));  // Eigen: compare whole, as one bool
+}
+
+BOOST_AUTO_TEST_CASE(both_schemes_start_from_the_drawn_initial_state) {
+  Scenario s = paper_scenario();
+  s.iterations = 1;
+  s.store = {0};
+  const Draws d = draw_uniform(s.dof(), 1, s.seed);
+  for (Scheme sc : {Scheme::kErrorTracking, Scheme::kInitialRectifying}) {
+    const RunResult r = run_scheme(s, sc, d);
+    const SignalTable& t = *r.records[0].signals;
+    // (45): q_1(0) = 0.8 + 0.1 r3, q_1'(0) = 0.05 + 0.05 r4, q_2(0) = 0.82 + 0.1 r5, q_2'(0) = 0.05 r6
+    BOOST_TEST(t.data(0, t.column("q_1")) == 0.8 + 0.1 * d.r[0][2]);
+    BOOST_TEST(t.data(0, t.column("dq_1")) == 0.05 + 0.05 * d.r[0][3]);
+    BOOST_TEST(t.data(0, t.column("q_2")) == 0.82 + 0.1 * d.r[0][4]);
+    BOOST_TEST(t.data(0, t.column("dq_2")) == 0.0 + 0.05 * d.r[0][5]);
+    // Characteristic (a) / requirement 1-2: the tracked error starts at the actual one, s(0) = 0.
+    BOOST_TEST(t.data(0, t.column("s_1")) == 0.0, boost::test_tools::tolerance(1e-14));
+    BOOST_TEST(t.data(0, t.column("s_2")) == 0.0, boost::test_tools::tolerance(1e-14));
+  }
+}

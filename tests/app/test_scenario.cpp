@@ -1,0 +1,139 @@
+// Scenario validation: every bad input is refused before anything runs, with a message naming
+// the field, the value and the rule.
+#define BOOST_TEST_MODULE scenario
+#include <boost/test/unit_test.hpp>
+
+#include <fstream>
+#include <regex>
+#include <string>
+
+#include "ilc/sim/scenario_yaml.hpp"
+
+using namespace ilc;
+
+namespace {
+
+// The shipped paper scenario with one line replaced (the first line containing `from`).
+std::string paper_with(const std::string& from, const std::string& to) {
+  std::string y = paper_scenario_yaml();
+  const size_t start = y.find(from);
+  BOOST_REQUIRE_MESSAGE(start != std::string::npos, "fixture: no line with " << from);
+  const size_t end = y.find('\n', start);
+  return y.substr(0, start) + to + y.substr(end);
+}
+
+// Parses and returns the InputError message, or fails the test if nothing is refused.
+std::string refusal(const std::string& yaml) {
+  try {
+    parse_scenario(yaml, "test.yaml");
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  BOOST_FAIL("the scenario was accepted");
+  return {};
+}
+
+void expect_refused(const std::string& yaml, const std::string& must_contain) {
+  const std::string msg = refusal(yaml);
+  BOOST_TEST_MESSAGE(msg);
+  BOOST_CHECK_MESSAGE(msg.find(must_contain) != std::string::npos,
+                      "message '" << msg << "' lacks '" << must_contain << "'");
+  BOOST_CHECK_MESSAGE(msg.rfind("test.yaml: ", 0) == 0, "message does not name the file: " << msg);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(shipped_file_is_the_embedded_default) {
+  std::ifstream in(std::string(ILC_SOURCE_DIR) + "/examples/paper_2link/scenario.yaml");
+  const std::string file((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  BOOST_TEST(file == paper_scenario_yaml());
+}
+
+BOOST_AUTO_TEST_CASE(paper_scenario_holds_section_v) {
+  const Scenario s = paper_scenario();
+  const Gains& g = s.controller.gains;
+  BOOST_TEST(g.mu == 5.0);
+  BOOST_TEST(g.gamma1 == 1.2);
+  BOOST_TEST(g.gamma2 == 0.6);
+  BOOST_TEST(g.phi == 0.0005);
+  BOOST_TEST(g.nu == 0.0005);
+  BOOST_TEST(g.thetabar == 20.0);
+  BOOST_TEST(g.dbar == 5.0);
+  BOOST_TEST(s.time.T == 4.0);
+  BOOST_TEST(s.time.t_h == 0.6);
+  BOOST_TEST(s.iterations == 21);
+  BOOST_TEST(s.references.sets.size() == 2u);
+  BOOST_TEST(s.disturbance.bound[0] == 0.5);
+  BOOST_TEST(s.controller.saturated_theta_in_control);
+}
+
+BOOST_AUTO_TEST_CASE(unknown_key) {
+  expect_refused(paper_with("  mu: 5", "  mu: 5\n  kappa: 3"), "controller.kappa: unknown key");
+  expect_refused(paper_with("name: paper_2link", "nmae: paper_2link"), "nmae: unknown key");
+}
+
+BOOST_AUTO_TEST_CASE(missing_field) {
+  expect_refused(paper_with("  gamma1: 1.2", ""), "controller.gamma1: missing field");
+  expect_refused(paper_with("  t_h: 0.6", ""), "time.t_h: missing field");
+}
+
+BOOST_AUTO_TEST_CASE(non_positive_gains) {
+  expect_refused(paper_with("  phi: 0.0005", "  phi: 0"), "controller.phi = 0: must be > 0");
+  expect_refused(paper_with("  phi: 0.0005", "  phi: -1e-3"), "controller.phi = -0.001: must be > 0");
+  expect_refused(paper_with("  mu: 5", "  mu: -5"), "controller.mu = -5: must be > 0");
+  expect_refused(paper_with("  alpha: 5", "  alpha: 0"), "controller.alpha = 0: must be > 0");
+}
+
+BOOST_AUTO_TEST_CASE(t_h_not_below_T) {
+  expect_refused(paper_with("  t_h: 0.6", "  t_h: 4"), "time.t_h = 4: must be < time.T");
+  expect_refused(paper_with("  t_h: 0.6", "  t_h: 5.5"), "time.t_h = 5.5: must be < time.T");
+}
+
+BOOST_AUTO_TEST_CASE(nan_and_inf) {
+  expect_refused(paper_with("  gamma2: 0.6", "  gamma2: .nan"), "controller.gamma2");
+  expect_refused(paper_with("  gamma2: 0.6", "  gamma2: .nan"), "finite");
+  expect_refused(paper_with("  m1: 0.5", "  m1: .inf"), "arm.m1 = inf: must be a finite number");
+  expect_refused(paper_with("  bound: [0.5, 0.5]", "  bound: [0.5, .nan]"), "disturbance.bound");
+}
+
+BOOST_AUTO_TEST_CASE(wrong_vector_length) {
+  expect_refused(paper_with("  q:  {base:", "  q:  {base: [0.8, 0.82, 0.1], spread: [0.1, 0.1]}"),
+                 "initial_state.q.base has 3 entries: must have one per joint (2)");
+  expect_refused(paper_with("  omega: [1.0, 1.0]", "  omega: [1.0]"),
+                 "disturbance.omega has 1 entries");
+  expect_refused(paper_with("      - {type: sinusoid, amplitude: 1.0, omega: 2.0}", ""),
+                 "references.sets[0] has 1 entries: must have one per joint (2)");
+}
+
+BOOST_AUTO_TEST_CASE(wrong_types_and_choices) {
+  expect_refused(paper_with("  mu: 5", "  mu: fast"), "controller.mu = 'fast': must be a number");
+  expect_refused(paper_with("  schedule: alternating", "  schedule: sometimes"),
+                 "references.schedule = 'sometimes': must be one of");
+  expect_refused(paper_with("  schedule: alternating", "  schedule: same"),
+                 "references.sets has 2 sets: schedule 'same' needs exactly 1");
+  expect_refused(paper_with("  function: [cos, sin]", "  function: [cos, tan]"),
+                 "disturbance.function[1] = 'tan': must be one of cos, sin");
+  expect_refused(paper_with("  iterations: 21", "  iterations: 2.5"),
+                 "run.iterations = 2.5: must be a whole number");
+  expect_refused("arm: [1, 2", "not valid YAML");
+}
+
+BOOST_AUTO_TEST_CASE(other_rules) {
+  expect_refused(paper_with("  grid_step: 0.001", "  grid_step: 0.0007"),
+                 "time.grid_step = 7e-04: must divide time.T");
+  expect_refused(paper_with("  bound: [0.5, 0.5]", "  bound: [0.4, 0.5]"),
+                 "disturbance.bound[0] = 0.4: must be >= |disturbance.amplitude[0]|");
+  expect_refused(paper_with("  store: [19, 20]", "  store: [21]"), "run.store = 21");
+  expect_refused(paper_with("  rtol: 1.0e-8", "  rtol: 0"), "solver.rtol = 0: must be > 0");
+  expect_refused(paper_with("  q:  {base:", "  q:  {base: [0.8, 0.82], spread: [-0.1, 0.1]}"),
+                 "initial_state.q.spread[0] = -0.1: must be >= 0");
+}
+
+BOOST_AUTO_TEST_CASE(refined_scenario_is_tighter) {
+  const Scenario s = paper_scenario();
+  const Scenario r = refined(s);
+  BOOST_TEST(r.solver.rtol == s.solver.rtol / 10);
+  BOOST_TEST(r.solver.atol == s.solver.atol / 10);
+  BOOST_TEST(r.time.grid_step == s.time.grid_step / 2);
+  BOOST_CHECK_NO_THROW(validate(r));
+}
