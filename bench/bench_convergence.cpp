@@ -17,6 +17,7 @@ namespace {
 struct Metrics {
   std::vector<std::string> names;
   std::vector<double> values;
+  std::vector<double> tau_peak_time;  // per joint, where max |tau_j| sits
 };
 
 Metrics final_metrics(const Scenario& s, Scheme scheme, const Draws& d) {
@@ -35,6 +36,10 @@ Metrics final_metrics(const Scenario& s, Scheme scheme, const Draws& d) {
     m.values.push_back(f.max_abs_dq_err[j]);
     m.names.push_back("max|tau_" + js + "|");
     m.values.push_back(f.max_abs_tau[j]);
+    const SignalTable& sig = *f.signals;
+    Eigen::Index at = 0;
+    sig.data.col(sig.column("tau_" + js)).cwiseAbs().maxCoeff(&at);
+    m.tau_peak_time.push_back(sig.data(at, 0));
   }
   return m;
 }
@@ -67,6 +72,9 @@ int main(int argc, char** argv) {
       std::printf("%-14s %14.6e %14.6e %11.3f%% %14.6e %11.3f%%\n", a.names[i].c_str(), a.values[i],
                   b.values[i], 100 * e1, c.values[i], 100 * e2);
     }
+    for (size_t j = 0; j < a.tau_peak_time.size(); ++j)
+      std::printf("peak |tau_%zu| at t = %g s (base), %g s (rtol/10), %g s (grid/2)\n", j + 1,
+                  a.tau_peak_time[j], b.tau_peak_time[j], c.tau_peak_time[j]);
   }
   std::printf("\nworst relative change: %.3f%% (criterion: < 1%%)\n", 100 * worst);
   return worst < 0.01 ? 0 : 1;

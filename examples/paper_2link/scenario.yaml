@@ -52,8 +52,10 @@ time:
   grid_step: 0.001        # s, storage grid of the learned signals (linear interpolation)
 
 solver:                   # CVODES BDF, Newton, dense linear solver
-  rtol: 1.0e-8
-  atol: 1.0e-10
+  # Measured against rtol 1e-10 (README, "Convergence"): every metric of every iteration within
+  # 0.06% at rtol 1e-7 (0.32% at 1e-6, 5.5% at 1e-5). Much smaller errors (tuned gains) need 1e-8.
+  rtol: 1.0e-7
+  atol: 1.0e-9
   max_step: 0             # 0: no limit
   max_steps: 200000
 

@@ -124,7 +124,7 @@ BOOST_AUTO_TEST_CASE(other_rules) {
   expect_refused(paper_with("  bound: [0.5, 0.5]", "  bound: [0.4, 0.5]"),
                  "disturbance.bound[0] = 0.4: must be >= |disturbance.amplitude[0]|");
   expect_refused(paper_with("  store: [19, 20]", "  store: [21]"), "run.store = 21");
-  expect_refused(paper_with("  rtol: 1.0e-8", "  rtol: 0"), "solver.rtol = 0: must be > 0");
+  expect_refused(paper_with("  rtol: 1.0e-7", "  rtol: 0"), "solver.rtol = 0: must be > 0");
   expect_refused(paper_with("  q:  {base:", "  q:  {base: [0.8, 0.82], spread: [-0.1, 0.1]}"),
                  "initial_state.q.spread[0] = -0.1: must be >= 0");
 }

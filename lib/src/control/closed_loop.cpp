@@ -9,8 +9,10 @@ std::string to_string(Scheme s) {
 }
 
 ClosedLoop::ClosedLoop(std::shared_ptr<const Manipulator> model, Scheme scheme,
-                       const SchemeOptions& opt, const DisturbanceModel& disturbance, double t_h)
+                       const SchemeOptions& opt, const DisturbanceModel& disturbance, double t_h,
+                       bool quadratures)
     : model_(std::move(model)), scheme_(scheme), opt_(opt), dist_(disturbance), t_h_(t_h),
+      quadratures_(quadratures),
       n_(model_->dof()), m_(model_->num_params()), theta_true_(model_->theta()), llt_(n_) {
   check_size("disturbance joints", static_cast<Eigen::Index>(dist_.joints.size()), n_);
   check_size("disturbance bound", dist_.bound.size(), n_);

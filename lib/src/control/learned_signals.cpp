@@ -20,16 +20,24 @@ void LearnedSignals::fill_theta(const Vec& theta0) {
     std::copy(theta0.data(), theta0.data() + m_, &theta_[static_cast<size_t>(i) * m_]);
 }
 
+// a + w (b - a), clamped to [min(a, b), max(a, b)]: rounding alone can otherwise step past a
+// sample (e.g. 20.000000000000004 from samples -14.78 and 20), and so past the saturation bound
+// that (24) and (26) rely on.
+static inline double lerp_within(double a, double b, double w) {
+  const double v = a + w * (b - a);
+  return std::clamp(v, std::min(a, b), std::max(a, b));
+}
+
 void LearnedSignals::interpolate(double t, Vec& theta, Vec& dhat) const {
   const double x = std::clamp(t / T_, 0.0, 1.0) * N_;
   const int i = std::min(static_cast<int>(x), N_ - 1);
   const double w = x - i;
   const double* a = theta_sample(i);
   const double* b = a + m_;
-  for (int r = 0; r < m_; ++r) theta[r] = a[r] + w * (b[r] - a[r]);
+  for (int r = 0; r < m_; ++r) theta[r] = lerp_within(a[r], b[r], w);
   const double* c = d_sample(i);
   const double* d = c + n_;
-  for (int j = 0; j < n_; ++j) dhat[j] = c[j] + w * (d[j] - c[j]);
+  for (int j = 0; j < n_; ++j) dhat[j] = lerp_within(c[j], d[j], w);
 }
 
 }  // namespace ilc

@@ -6,6 +6,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <cstdlib>
 #include <sstream>
 #include <string>
 
@@ -51,7 +52,9 @@ struct CvodesPlant::Impl {
   void check(int flag, const char* call, double t = 0.0) const {
     if (flag >= 0) return;
     std::ostringstream os;
-    os << "CVODES " << call << " failed at t = " << t << " with " << CVodeGetReturnFlagName(flag);
+    char* name = CVodeGetReturnFlagName(flag);  // malloc'd by SUNDIALS
+    os << "CVODES " << call << " failed at t = " << t << " with " << (name ? name : "?");
+    std::free(name);
     if (!last_message.empty()) os << ": " << last_message;
     throw SolverError(os.str());
   }
@@ -158,15 +161,16 @@ void CvodesPlant::integrate(OdeSystem& sys, const double* x0, const std::vector<
 
 SolverStats CvodesPlant::stats() const {
   SolverStats s;
-  void* mem = impl_->mem.get();
-  if (!impl_->initialised) return s;
-  CVodeGetNumSteps(mem, &s.steps);
-  CVodeGetNumRhsEvals(mem, &s.rhs_evals);
-  CVodeGetNumLinRhsEvals(mem, &s.rhs_evals_jac);
-  CVodeGetNumErrTestFails(mem, &s.err_test_fails);
-  CVodeGetNumNonlinSolvIters(mem, &s.nonlin_iters);
-  CVodeGetNumNonlinSolvConvFails(mem, &s.nonlin_conv_fails);
-  CVodeGetNumJacEvals(mem, &s.jac_evals);
+  const Impl& d = *impl_;
+  if (!d.initialised) return s;
+  void* mem = d.mem.get();
+  d.check(CVodeGetNumSteps(mem, &s.steps), "CVodeGetNumSteps");
+  d.check(CVodeGetNumRhsEvals(mem, &s.rhs_evals), "CVodeGetNumRhsEvals");
+  d.check(CVodeGetNumLinRhsEvals(mem, &s.rhs_evals_jac), "CVodeGetNumLinRhsEvals");
+  d.check(CVodeGetNumErrTestFails(mem, &s.err_test_fails), "CVodeGetNumErrTestFails");
+  d.check(CVodeGetNumNonlinSolvIters(mem, &s.nonlin_iters), "CVodeGetNumNonlinSolvIters");
+  d.check(CVodeGetNumNonlinSolvConvFails(mem, &s.nonlin_conv_fails), "CVodeGetNumNonlinSolvConvFails");
+  d.check(CVodeGetNumJacEvals(mem, &s.jac_evals), "CVodeGetNumJacEvals");
   return s;
 }
 

@@ -25,11 +25,12 @@ std::vector<std::string> signal_columns(int n, int m) {
 
 }  // namespace
 
-SchemeRunner::SchemeRunner(const Scenario& s, Scheme scheme)
+SchemeRunner::SchemeRunner(const Scenario& s, Scheme scheme, const RunOptions& options)
     : s_(s),
+      opt_(options),
       model_(make_arm(s.arm)),
-      loop_(model_, scheme, s.controller, s.disturbance, s.time.t_h),
-      plant_(2 * model_->dof(), ClosedLoop::kNumQuad, s.solver) {
+      loop_(model_, scheme, s.controller, s.disturbance, s.time.t_h, options.quadratures),
+      plant_(2 * model_->dof(), loop_.quad_dim(), s.solver) {
   const int N = s.time.num_intervals();
   grid_.resize(static_cast<size_t>(N) + 1);
   for (int i = 0; i <= N; ++i) grid_[static_cast<size_t>(i)] = s.time.T * i / N;
@@ -90,8 +91,8 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
       rec.max_abs_dq_err = rec.max_abs_dq_err.cwiseMax((p.dq - p.dqd).cwiseAbs());
     }
     rec.lyapunov(i, 0) = loop_.lyapunov_v();
-    for (int c = 0; c < 3; ++c) rec.lyapunov(i, c + 1) = q[c];
-    if (i == rows - 1) rec.ise_q = q[3];
+    for (int c = 0; c < 3; ++c) rec.lyapunov(i, c + 1) = q ? q[c] : std::nan("");
+    if (i == rows - 1) rec.ise_q = q ? q[3] : std::nan("");
     if (sig) {
       auto row = sig->data.row(i);
       int c = 0;
@@ -124,14 +125,14 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
 }
 
 RunResult run_scheme(const Scenario& s, Scheme scheme, const Draws& draws,
-                     const ProgressFn& progress) {
+                     const ProgressFn& progress, const RunOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (draws.iterations() < s.iterations || draws.n != s.dof())
     throw InputError("draws: have " + std::to_string(draws.iterations()) +
                      " iterations of " + std::to_string(draws.n) + " joints, the run needs " +
                      std::to_string(s.iterations) + " of " + std::to_string(s.dof()));
   const std::vector<int> store = stored_iterations(s);
-  SchemeRunner runner(s, scheme);
+  SchemeRunner runner(s, scheme, options);
   RunResult out;
   out.scheme = scheme;
   for (int k = 0; k < s.iterations; ++k) {

@@ -61,8 +61,9 @@ class ClosedLoop final : public OdeSystem {
  public:
   static constexpr int kNumQuad = 4;
 
+  // quadratures: integrate the kNumQuad integrals above (quad_dim() is 0 otherwise).
   ClosedLoop(std::shared_ptr<const Manipulator> model, Scheme scheme, const SchemeOptions& opt,
-             const DisturbanceModel& disturbance, double t_h);
+             const DisturbanceModel& disturbance, double t_h, bool quadratures = true);
 
   // Binds iteration k; prev must outlive the integration.
   void begin_iteration(const IterationInputs& in, const LearnedSignals& prev);
@@ -75,7 +76,7 @@ class ClosedLoop final : public OdeSystem {
   double lyapunov_v() const;
 
   int state_dim() const override { return 2 * n_; }
-  int quad_dim() const override { return kNumQuad; }
+  int quad_dim() const override { return quadratures_ ? kNumQuad : 0; }
   int rhs(double t, const double* x, double* xdot) override;
   int quad_rhs(double t, const double* x, double* qdot) override;
 
@@ -89,6 +90,7 @@ class ClosedLoop final : public OdeSystem {
   SchemeOptions opt_;
   DisturbanceModel dist_;
   double t_h_;
+  bool quadratures_;
   int n_, m_;
   Vec theta_true_;
 

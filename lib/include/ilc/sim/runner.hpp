@@ -32,19 +32,27 @@ struct IterationRecord {
   Vec max_abs_tau;                 // per joint, max |tau| on [0, T]
   double max_abs_theta = 0.0;      // max_{t,i} |theta_k,i(t)|
   double max_dhat = 0.0;           // max_{t,j} dhat_{j,k}(t)
-  double ise_q = 0.0;              // int_0^T |q~|^2 dt (CVODES quadrature)
+  double ise_q = 0.0;              // int_0^T |q~|^2 dt (CVODES quadrature; NaN when off)
   SolverStats stats;
   double wall_seconds = 0.0;
   // Lyapunov pieces on the grid, columns: V_k (12), int |theta_k - theta|^2,
   // int sum_j (d_{j,m} - dhat_{j,k})^2, int s_phi^T s_phi. L_k = V + c1/(2 gamma1) + c2/(2 gamma2).
+  // Only V_k when the quadratures are off (the integral columns are then NaN).
   Mat lyapunov;
   std::shared_ptr<const SignalTable> signals;  // only for stored iterations
+};
+
+struct RunOptions {
+  // The Lyapunov integrals of (21) and the integral error as CVODES quadratures. The verifier
+  // needs them; they cost about a quarter of a run (measured, bench/bench_paper), so a caller
+  // that only needs the metrics (e.g. a tuner) can switch them off.
+  bool quadratures = true;
 };
 
 // Runs the iterations of one scheme, keeping the learned signals between them.
 class SchemeRunner {
  public:
-  SchemeRunner(const Scenario& s, Scheme scheme);
+  SchemeRunner(const Scenario& s, Scheme scheme, const RunOptions& options = {});
 
   // Iteration k with draws r_k, from the learned signals now held; afterwards learned() holds
   // those of iteration k.
@@ -55,6 +63,7 @@ class SchemeRunner {
 
  private:
   Scenario s_;
+  RunOptions opt_;
   std::shared_ptr<const Manipulator> model_;
   ClosedLoop loop_;
   CvodesPlant plant_;
@@ -71,6 +80,6 @@ struct RunResult {
 using ProgressFn = std::function<void(const IterationRecord&, int total)>;
 
 RunResult run_scheme(const Scenario& s, Scheme scheme, const Draws& draws,
-                     const ProgressFn& progress = {});
+                     const ProgressFn& progress = {}, const RunOptions& options = {});
 
 }  // namespace ilc

@@ -1,0 +1,25 @@
+# Unit tests of the ilc library: one Boost.Test executable per file, each registered as
+# `unit.<file>`. Included from tests/CMakeLists.txt (BUILD_TESTING on, include(CTest) done at the
+# top level).
+find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
+
+set(ILC_UNIT_TESTS
+  test_model
+  test_trajectory
+  test_adaptive_law
+  test_closed_loop_data
+  test_plant
+  test_draws
+  test_learned_signals)
+
+foreach(name IN LISTS ILC_UNIT_TESTS)
+  add_executable(unit_${name} ${name}.cpp)
+  target_link_libraries(unit_${name} PRIVATE ilc::ilc Boost::unit_test_framework)
+  target_include_directories(unit_${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
+  # The independent reference data (closed_loop_rhs_vectors.csv) lives in tests/data.
+  target_compile_definitions(unit_${name} PRIVATE
+    ILC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
+  # --log_level=message keeps the BOOST_TEST_MESSAGE reports (worst errors, counts) in the log.
+  add_test(NAME unit.${name} COMMAND unit_${name} --log_level=message)
+  set_tests_properties(unit.${name} PROPERTIES LABELS unit TIMEOUT 300)
+endforeach()
