@@ -54,19 +54,25 @@ void ClosedLoop::evaluate(double t, const double* x) {
     return;
   ClosedLoopPoint& p = p_;
   const Gains& g = opt_.gains;
-  p.t = t;
+  // What depends on t alone is recomputed only when t changes: CVODES evaluates several states
+  // at one t (Newton iterations, Jacobian columns, the quadratures).
+  if (!cached_ || t != p.t) {
+    eval_reference(*in_.reference, t, p.qd, p.dqd, p.ddqd);
+    if (scheme_ == Scheme::kErrorTracking) {
+      desired_.eval(t, qs_, dqs_, ddqs_);  // q~*, dq~*, ddq~*
+      p.qr = p.qd + qs_;
+      p.dqr = p.dqd + dqs_;
+      p.ddqr = p.ddqd + ddqs_;
+    } else {
+      rectified_.eval(t, p.qr, p.dqr, p.ddqr);  // (49)-(52)
+    }
+    prev_->interpolate(t, p.theta_prev, p.d_prev);
+    dist_.eval(t, in_.dist_scale, p.dist);
+    p.t = t;
+  }
   p.q = Eigen::Map<const Vec>(x, n_);
   p.dq = Eigen::Map<const Vec>(x + n_, n_);
 
-  eval_reference(*in_.reference, t, p.qd, p.dqd, p.ddqd);
-  if (scheme_ == Scheme::kErrorTracking) {
-    desired_.eval(t, qs_, dqs_, ddqs_);  // q~*, dq~*, ddq~*
-    p.qr = p.qd + qs_;
-    p.dqr = p.dqd + dqs_;
-    p.ddqr = p.ddqd + ddqs_;
-  } else {
-    rectified_.eval(t, p.qr, p.dqr, p.ddqr);  // (49)-(52)
-  }
   const double width = boundary_layer_width();
   sliding_variable(p.q, p.dq, p.qr, p.dqr, g.alpha, p.z, p.dz, p.s);  // (7)
   boundary_layer(p.s, width, p.s_phi, p.sat_s);                        // (8)
@@ -77,13 +83,11 @@ void ClosedLoop::evaluate(double t, const double* x) {
     reference_velocity(p.dqr, p.ddqr, p.z, p.dz, g.alpha, p.v, p.dv);  // (11)
   }
   model_->dynamics(p.q, p.dq, p.v, p.dv, p.M, p.C, p.G, p.W);  // M, C, G of (1); W_k of (15)
-  prev_->interpolate(t, p.theta_prev, p.d_prev);
   parameter_update(p.theta_prev, p.W, p.s_phi, g.gamma1, g.thetabar, p.thetahat, p.theta);  // (18)
   disturbance_update(p.d_prev, p.s_phi, g.gamma2, g.dbar, p.dstar, p.dhat);                 // (19)
   // (17): the saturated theta_k by default (NOTES.md section 3); thetahat_k if asked.
   control_law(p.s_phi, p.W, opt_.saturated_theta_in_control ? p.theta : p.thetahat, p.dhat,
               p.sat_s, g.mu, p.tau);
-  dist_.eval(t, in_.dist_scale, p.dist);
 
   // (1): q'' = M^{-1} (tau + d - C q' - G)
   rhs_acc_ = p.tau + p.dist - p.G;
