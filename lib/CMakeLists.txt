@@ -1,3 +1,4 @@
+include(GNUInstallDirs)
 # The core library: models, trajectories, controllers, plant, runner, scenario I/O, outputs.
 set(ILC_PAPER_SCENARIO "${PROJECT_SOURCE_DIR}/examples/paper_2link/scenario.yaml")
 file(READ "${ILC_PAPER_SCENARIO}" ILC_PAPER_SCENARIO_TEXT)
@@ -30,7 +31,24 @@ add_library(ilc::ilc ALIAS ilc_lib)
 set_target_properties(ilc_lib PROPERTIES OUTPUT_NAME ilc)
 target_include_directories(ilc_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(ilc_lib
   PUBLIC Eigen3::Eigen
-  PRIVATE SUNDIALS::cvodes yaml-cpp nlohmann_json::nlohmann_json)
+  PRIVATE SUNDIALS::cvodes yaml-cpp
+          $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # header-only: not in the export
+
+# A consumable package: find_package(ilc) then target_link_libraries(app PRIVATE ilc::ilc).
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+set_target_properties(ilc_lib PROPERTIES EXPORT_NAME ilc)
+install(TARGETS ilc_lib EXPORT ilcTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/ilc DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(EXPORT ilcTargets NAMESPACE ilc:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ilc)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/ilcConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/ilcConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ilc)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ilcConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ilcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ilcConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ilc)

@@ -3,3 +3,8 @@
 find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 add_subdirectory(unit)
 add_subdirectory(app)
+
+# The installed CMake package works for an outside project (find_package(ilc), ilc::ilc).
+add_test(NAME package.find_package
+         COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/package
+                 -DWORK=${CMAKE_CURRENT_BINARY_DIR}/package_work -P ${CMAKE_CURRENT_SOURCE_DIR}/package/run.cmake)
