@@ -25,7 +25,8 @@ int main(int argc, char** argv) {
                 "Number of iterations K, run as k = 0..K-1 (default: the scenario's run.iterations; "
                 "the paper's run is 21)")
       ->check(CLI::Range(1, 100000));
-  s->add_option("--seed", sim.seed, "Seed of the random draws (default: the scenario's run.seed)");
+  s->add_option("--seed", sim.seed, "Seed of the random draws (default: the scenario's run.seed)")
+      ->check(CLI::Range(0LL, 9007199254740992LL));
   s->add_option("--out", sim.out, "Output folder (default: results/<scenario name>)");
   s->add_flag("!--no-plots", sim.plots, "Do not make the PNG plots (gnuplot is then not needed)");
   s->add_option("--replay", sim.replay,

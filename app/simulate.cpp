@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "ilc/io/atomic_file.hpp"
 #include "ilc/io/plots.hpp"
 #include "ilc/io/results.hpp"
 #include "ilc/sim/runner.hpp"
@@ -31,7 +32,9 @@ int simulate(const SimulateOptions& o) {
                                    [&](int k) { return k >= s.iterations; }),
                     s.store.end());
     }
-    if (o.seed) s.seed = *o.seed;
+    if (o.seed && !o.replay.empty())
+      throw InputError("--seed and --replay: give one; a replayed run takes its numbers from the file");
+    if (o.seed) s.seed = static_cast<std::uint64_t>(*o.seed);
     validate(s);
     if (o.scheme == "both") schemes = {Scheme::kErrorTracking, Scheme::kInitialRectifying};
     else if (o.scheme == "error-tracking") schemes = {Scheme::kErrorTracking};
@@ -51,7 +54,14 @@ int simulate(const SimulateOptions& o) {
     return 2;
   }
   const std::string out = o.out.empty() ? "results/" + s.name : o.out;
+  try {
+    check_output_folder(out, "summary.json");
+  } catch (const std::exception& e) {
+    std::cerr << "ilc simulate: --out: " << e.what() << "\n";
+    return 2;
+  }
   info.command_line = o.command_line;
+  for (const std::string& w : broken_assumptions(s)) std::cerr << "ilc simulate: warning: " << w << "\n";
 
   const bool tty = isatty(STDERR_FILENO);
   std::vector<RunResult> runs;
@@ -66,8 +76,11 @@ int simulate(const SimulateOptions& o) {
     }
     info.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    const auto files = write_results(out, s, draws, runs, info);
-    if (o.plots) write_plots(out, s, runs);
+    // Every output, plots included, appears at once or not at all.
+    StagedDirectory staged(out, "summary.json");
+    write_results(staged.path(), s, draws, runs, info);
+    if (o.plots) write_plots(staged.path(), s, runs);
+    staged.commit();
   } catch (const SolverError& e) {
     std::cerr << "\nilc simulate: simulation failed: " << e.what() << "\n";
     return 1;

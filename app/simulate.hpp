@@ -10,7 +10,7 @@ struct SimulateOptions {
   std::string scenario;          // empty: the embedded paper scenario
   std::string scheme = "both";   // error-tracking | initial-rectifying | both
   std::optional<int> iterations;
-  std::optional<unsigned long long> seed;
+  std::optional<long long> seed;
   std::string out;               // empty: results/<scenario name>
   bool plots = true;
   std::string replay;            // draws.csv to replay instead of drawing from the seed

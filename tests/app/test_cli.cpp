@@ -21,9 +21,10 @@ struct Result {
   std::string output;  // stdout and stderr together
 };
 
-Result run(const std::string& args) {
+// env: assignments put before the command, e.g. "PATH=/x:$PATH".
+Result run(const std::string& args, const std::string& env = "") {
   Result r;
-  const std::string cmd = std::string(ILC_BINARY) + " " + args + " 2>&1";
+  const std::string cmd = env + " " + std::string(ILC_BINARY) + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   BOOST_REQUIRE(p);
   char buf[4096];
@@ -137,13 +138,18 @@ BOOST_AUTO_TEST_CASE(short_run_writes_every_output_atomically) {
 BOOST_AUTO_TEST_CASE(replay_is_exact_and_seed_changes_the_draws) {
   TempDir d;
   BOOST_REQUIRE(run("simulate --iterations 3 --no-plots --scheme error-tracking --out " + (d / "a")).code == 0);
-  Result r = run("simulate --iterations 3 --no-plots --scheme error-tracking --seed 999 --replay " +
+  Result r = run("simulate --iterations 3 --no-plots --scheme error-tracking --replay " +
                  (d / "a/draws.csv") + " --out " + (d / "b"));
   BOOST_REQUIRE_MESSAGE(r.code == 0, r.output);
   BOOST_TEST(without_wall_time(read(d / "a/iterations.csv")) == without_wall_time(read(d / "b/iterations.csv")));
   BOOST_TEST(read(d / "a/signals_k2.csv") == read(d / "b/signals_k2.csv"));
   BOOST_REQUIRE(run("simulate --iterations 3 --no-plots --scheme error-tracking --seed 999 --out " + (d / "c")).code == 0);
   BOOST_TEST(read(d / "a/draws.csv") != read(d / "c/draws.csv"));
+  // A seed beside a replay would be recorded but not used: refused.
+  r = run("simulate --iterations 3 --no-plots --seed 5 --replay " + (d / "a/draws.csv") + " --out " + (d / "e"));
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(contains(r.output, "--seed and --replay"), r.output);
+  BOOST_TEST(run("simulate --iterations 1 --no-plots --seed -1 --out " + (d / "f")).code == 2);
 }
 
 BOOST_AUTO_TEST_CASE(malformed_replay_file_exits_2_naming_row_and_column) {
@@ -156,4 +162,29 @@ BOOST_AUTO_TEST_CASE(malformed_replay_file_exits_2_naming_row_and_column) {
   r = run("simulate --iterations 1 --no-plots --replay " + g + " --out " + (d / "out"));
   BOOST_TEST(r.code == 2);
   BOOST_TEST(contains(r.output, "row 2, column r6"), r.output);
+}
+
+BOOST_AUTO_TEST_CASE(failure_while_writing_outputs_leaves_the_earlier_output_whole) {
+  TempDir d;
+  BOOST_REQUIRE(run("simulate --iterations 2 --no-plots --out " + (d / "out")).code == 0);
+  const std::string before = read(d / "out/iterations.csv");
+  // A gnuplot that passes the availability probe (gnuplot -e ...) but fails every plot.
+  fs::create_directories(d / "bin");
+  const std::string fake = d.file("bin/gnuplot", "#!/bin/sh\ncase \"$1\" in -e) exit 0;; esac\necho fake failure >&2\nexit 1\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  Result r = run("simulate --iterations 3 --out " + (d / "out"), "PATH=" + (d / "bin") + ":$PATH");
+  BOOST_TEST(r.code == 1);
+  BOOST_TEST(contains(r.output, "fake failure"), r.output);
+  BOOST_TEST(read(d / "out/iterations.csv") == before);  // the earlier run, untouched
+  for (const auto& e : fs::directory_iterator(d.path))
+    BOOST_TEST(e.path().filename().string()[0] != '.', "staging left behind: " << e.path());
+}
+
+BOOST_AUTO_TEST_CASE(a_folder_that_is_not_an_earlier_output_is_never_replaced) {
+  TempDir d;
+  d.file("thesis.tex", "precious");
+  Result r = run("simulate --iterations 1 --no-plots --out " + d.path.string());
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(contains(r.output, "it is not an earlier output"), r.output);
+  BOOST_TEST(read(d / "thesis.tex") == "precious");
 }

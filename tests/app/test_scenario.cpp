@@ -72,6 +72,10 @@ BOOST_AUTO_TEST_CASE(unknown_key) {
   expect_refused(paper_with("name: paper_2link", "nmae: paper_2link"), "nmae: unknown key");
 }
 
+BOOST_AUTO_TEST_CASE(duplicate_key) {
+  expect_refused(paper_with("  mu: 5", "  mu: 5\n  mu: 500"), "controller.mu: given twice");
+}
+
 BOOST_AUTO_TEST_CASE(missing_field) {
   expect_refused(paper_with("  gamma1: 1.2", ""), "controller.gamma1: missing field");
   expect_refused(paper_with("  t_h: 0.6", ""), "time.t_h: missing field");
@@ -114,7 +118,14 @@ BOOST_AUTO_TEST_CASE(wrong_types_and_choices) {
   expect_refused(paper_with("  function: [cos, sin]", "  function: [cos, tan]"),
                  "disturbance.function[1] = 'tan': must be one of cos, sin");
   expect_refused(paper_with("  iterations: 21", "  iterations: 2.5"),
-                 "run.iterations = 2.5: must be a whole number");
+                 "run.iterations = 2.5: must be a whole number in 1..100000");
+  expect_refused(paper_with("  iterations: 21", "  iterations: 5e10"),
+                 "run.iterations = 5e10: must be in 1..100000");
+  expect_refused(paper_with("  max_steps: 200000", "  max_steps: 200000\n  max_order: 4294967297"),
+                 "solver.max_order = 4294967297: must be in 1..5");
+  expect_refused(paper_with("  store: [19, 20]", "  store: [4294967299]"),
+                 "run.store[0] = 4294967299: must be in 0..20");
+  expect_refused(paper_with("  seed: 20190312", "  seed: -3"), "run.seed = -3: must be in 0..");
   expect_refused("arm: [1, 2", "not valid YAML");
 }
 
@@ -123,7 +134,10 @@ BOOST_AUTO_TEST_CASE(other_rules) {
                  "time.grid_step = 7e-04: must divide time.T");
   expect_refused(paper_with("  bound: [0.5, 0.5]", "  bound: [0.4, 0.5]"),
                  "disturbance.bound[0] = 0.4: must be >= |disturbance.amplitude[0]|");
-  expect_refused(paper_with("  store: [19, 20]", "  store: [21]"), "run.store = 21");
+  expect_refused(paper_with("  store: [19, 20]", "  store: [21]"), "run.store[0] = 21: must be in 0..20");
+  expect_refused(paper_with("  grid_step: 0.001", "  grid_step: 0.000001"),
+                 "time.grid_step = 1e-06: gives more than 1000000 grid intervals");
+  expect_refused(paper_with("name: paper_2link", "name: ../escape"), "name = '../escape'");
   expect_refused(paper_with("  rtol: 1.0e-7", "  rtol: 0"), "solver.rtol = 0: must be > 0");
   expect_refused(paper_with("  q:  {base:", "  q:  {base: [0.8, 0.82], spread: [-0.1, 0.1]}"),
                  "initial_state.q.spread[0] = -0.1: must be >= 0");
@@ -136,4 +150,14 @@ BOOST_AUTO_TEST_CASE(refined_scenario_is_tighter) {
   BOOST_TEST(r.solver.atol == s.solver.atol / 10);
   BOOST_TEST(r.time.grid_step == s.time.grid_step / 2);
   BOOST_CHECK_NO_THROW(validate(r));
+}
+
+BOOST_AUTO_TEST_CASE(broken_theorem_assumptions_are_named_not_refused) {
+  BOOST_TEST(broken_assumptions(paper_scenario()).empty());
+  const Scenario s = parse_scenario(paper_with("  thetabar: 20", "  thetabar: 0.5"), "t.yaml");
+  const auto w = broken_assumptions(s);  // theta = [1.0, 0.32, 0.4]: only theta_1 is outside
+  BOOST_REQUIRE_EQUAL(w.size(), 1u);
+  BOOST_TEST(w[0].find("|theta_1| = 1 exceeds controller.thetabar") != std::string::npos, w[0]);
+  const Scenario d = parse_scenario(paper_with("  dbar: 5", "  dbar: 0.25"), "t.yaml");
+  BOOST_TEST(broken_assumptions(d).size() == 2u);  // both d_{j,m} = 0.5 > 0.25
 }

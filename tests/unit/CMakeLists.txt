@@ -10,7 +10,8 @@ set(ILC_UNIT_TESTS
   test_closed_loop_data
   test_plant
   test_draws
-  test_learned_signals)
+  test_learned_signals
+  test_closed_loop_cache)
 
 foreach(name IN LISTS ILC_UNIT_TESTS)
   add_executable(unit_${name} ${name}.cpp)

@@ -14,7 +14,7 @@ void sliding_variable(const Vec& q, const Vec& dq, const Vec& qr, const Vec& dqr
 void boundary_layer(const Vec& s, double phi, Vec& s_phi, Vec& sat_s) {
   for (Eigen::Index j = 0; j < s.size(); ++j) {
     sat_s[j] = sat(s[j] / phi, 1.0);
-    s_phi[j] = s[j] - phi * sat_s[j];
+    s_phi[j] = dead_zone(s[j], phi);
   }
 }
 

@@ -165,6 +165,7 @@ std::string summary_json(const Scenario& s, const std::vector<RunResult>& runs, 
             {"seed", s.seed},
             {"wall_seconds", info.wall_seconds},
             {"scenario", scenario_json(s)},
+            {"broken_assumptions", broken_assumptions(s)},
             {"schemes", schemes}};
   return j.dump(2) + "\n";
 }
@@ -172,7 +173,6 @@ std::string summary_json(const Scenario& s, const std::vector<RunResult>& runs, 
 std::vector<std::string> write_results(const std::string& dir, const Scenario& s,
                                        const Draws& draws, const std::vector<RunResult>& runs,
                                        const RunInfo& info) {
-  std::filesystem::create_directories(dir);
   std::vector<std::string> written;
   auto put = [&](const std::string& name, const std::string& text) {
     const std::string path = (std::filesystem::path(dir) / name).string();

@@ -7,6 +7,8 @@
 #include <sunmatrix/sunmatrix_dense.h>
 
 #include <cstdlib>
+#include <exception>
+#include <utility>
 #include <sstream>
 #include <string>
 
@@ -45,17 +47,27 @@ struct CvodesPlant::Impl {
   MatrixPtr A;
   SolverPtr LS;
   CvodePtr mem;
-  bool initialised = false;
   OdeSystem* sys = nullptr;
-  std::string last_message;  // CVODES's own explanation of the last error
+  std::string last_message;     // CVODES's own explanation of the last error
+  std::exception_ptr pending;   // thrown by a callback; rethrown once CVODES has returned
 
-  void check(int flag, const char* call, double t = 0.0) const {
+  void check(int flag, const char* call, double t = 0.0) {
     if (flag >= 0) return;
     std::ostringstream os;
     char* name = CVodeGetReturnFlagName(flag);  // malloc'd by SUNDIALS
     os << "CVODES " << call << " failed at t = " << t << " with " << (name ? name : "?");
     std::free(name);
-    if (!last_message.empty()) os << ": " << last_message;
+    if (pending) {  // the real cause: what the callback threw
+      try {
+        std::rethrow_exception(std::exchange(pending, nullptr));
+      } catch (const std::exception& e) {
+        os << ": the right-hand side threw: " << e.what();
+      } catch (...) {
+        os << ": the right-hand side threw an unknown exception";
+      }
+    } else if (!last_message.empty()) {
+      os << ": " << last_message;
+    }
     throw SolverError(os.str());
   }
 
@@ -64,7 +76,8 @@ struct CvodesPlant::Impl {
     try {
       return self->sys->rhs(t, N_VGetArrayPointer(x), N_VGetArrayPointer(xdot));
     } catch (...) {
-      return -1;  // never let an exception cross the C library
+      self->pending = std::current_exception();  // never let an exception cross the C library
+      return -1;
     }
   }
   static int quad(realtype t, N_Vector x, N_Vector qdot, void* ud) {
@@ -72,11 +85,16 @@ struct CvodesPlant::Impl {
     try {
       return self->sys->quad_rhs(t, N_VGetArrayPointer(x), N_VGetArrayPointer(qdot));
     } catch (...) {
+      self->pending = std::current_exception();
       return -1;
     }
   }
-  static void on_error(int, const char* module, const char* function, char* msg, void* ud) {
-    static_cast<Impl*>(ud)->last_message = std::string(module) + "::" + function + ": " + msg;
+  static void on_error(int code, const char* module, const char* function, char* msg, void* ud) {
+    if (code >= 0) return;  // a warning: not the explanation of a later error
+    try {
+      static_cast<Impl*>(ud)->last_message = std::string(module) + "::" + function + ": " + msg;
+    } catch (...) {
+    }
   }
 };
 
@@ -100,7 +118,23 @@ CvodesPlant::CvodesPlant(int state_dim, int quad_dim, const SolverOptions& optio
   d.LS.reset(SUNLinSol_Dense(d.y.get(), d.A.get(), d.ctx.get()));
   if (!d.y || !d.ytmp || !d.mem || !d.A || !d.LS || (d.nq > 0 && (!d.yq || !d.yqtmp)))
     throw SolverError("CVODES: allocation of the solver failed");
-  d.check(CVodeSetErrHandlerFn(d.mem.get(), &Impl::on_error, &d), "CVodeSetErrHandlerFn");
+  void* mem = d.mem.get();
+  d.check(CVodeSetErrHandlerFn(mem, &Impl::on_error, &d), "CVodeSetErrHandlerFn");
+  // Initialised once here (from a zero state); integrate() always re-initialises.
+  N_VConst(0.0, d.y.get());
+  d.check(CVodeInit(mem, &Impl::rhs, 0.0, d.y.get()), "CVodeInit");
+  d.check(CVodeSetUserData(mem, &d), "CVodeSetUserData");
+  d.check(CVodeSetLinearSolver(mem, d.LS.get(), d.A.get()), "CVodeSetLinearSolver");
+  d.check(CVodeSStolerances(mem, d.opt.rtol, d.opt.atol), "CVodeSStolerances");
+  d.check(CVodeSetMaxOrd(mem, d.opt.max_order), "CVodeSetMaxOrd");
+  if (d.opt.max_step > 0) d.check(CVodeSetMaxStep(mem, d.opt.max_step), "CVodeSetMaxStep");
+  if (d.nq > 0) {
+    N_VConst(0.0, d.yq.get());
+    d.check(CVodeQuadInit(mem, &Impl::quad, d.yq.get()), "CVodeQuadInit");
+    // The integrals enter the verifier's differences L_k - L_{k-1}: they get error control too.
+    d.check(CVodeQuadSStolerances(mem, d.opt.rtol, d.opt.atol), "CVodeQuadSStolerances");
+    d.check(CVodeSetQuadErrCon(mem, SUNTRUE), "CVodeSetQuadErrCon");
+  }
 }
 
 CvodesPlant::~CvodesPlant() = default;
@@ -120,19 +154,9 @@ void CvodesPlant::integrate(OdeSystem& sys, const double* x0, const std::vector<
   std::copy(x0, x0 + d.nx, N_VGetArrayPointer(d.y.get()));
   if (d.nq > 0) N_VConst(0.0, d.yq.get());
 
-  if (!d.initialised) {
-    d.check(CVodeInit(mem, &Impl::rhs, t0, d.y.get()), "CVodeInit", t0);
-    d.check(CVodeSetUserData(mem, &d), "CVodeSetUserData");
-    d.check(CVodeSetLinearSolver(mem, d.LS.get(), d.A.get()), "CVodeSetLinearSolver");
-    d.check(CVodeSStolerances(mem, d.opt.rtol, d.opt.atol), "CVodeSStolerances");
-    d.check(CVodeSetMaxOrd(mem, d.opt.max_order), "CVodeSetMaxOrd");
-    if (d.opt.max_step > 0) d.check(CVodeSetMaxStep(mem, d.opt.max_step), "CVodeSetMaxStep");
-    if (d.nq > 0) d.check(CVodeQuadInit(mem, &Impl::quad, d.yq.get()), "CVodeQuadInit");
-    d.initialised = true;
-  } else {
-    d.check(CVodeReInit(mem, t0, d.y.get()), "CVodeReInit", t0);
-    if (d.nq > 0) d.check(CVodeQuadReInit(mem, d.yq.get()), "CVodeQuadReInit");
-  }
+  d.pending = nullptr;
+  d.check(CVodeReInit(mem, t0, d.y.get()), "CVodeReInit", t0);
+  if (d.nq > 0) d.check(CVodeQuadReInit(mem, d.yq.get()), "CVodeQuadReInit");
   d.check(CVodeSetStopTime(mem, tend), "CVodeSetStopTime");
 
   const double* x = N_VGetArrayPointer(d.ytmp.get());
@@ -161,8 +185,7 @@ void CvodesPlant::integrate(OdeSystem& sys, const double* x0, const std::vector<
 
 SolverStats CvodesPlant::stats() const {
   SolverStats s;
-  const Impl& d = *impl_;
-  if (!d.initialised) return s;
+  Impl& d = *impl_;
   void* mem = d.mem.get();
   d.check(CVodeGetNumSteps(mem, &s.steps), "CVodeGetNumSteps");
   d.check(CVodeGetNumRhsEvals(mem, &s.rhs_evals), "CVodeGetNumRhsEvals");

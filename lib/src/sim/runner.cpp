@@ -60,7 +60,7 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
   rec.max_abs_s.setZero(n);
   rec.max_abs_tau.setZero(n);
   const int rows = static_cast<int>(grid_.size());
-  rec.lyapunov.resize(rows, 4);
+  if (opt_.keep_lyapunov) rec.lyapunov.resize(rows, 4);
   std::shared_ptr<SignalTable> sig;
   if (keep_signals) {
     sig = std::make_shared<SignalTable>();
@@ -90,15 +90,17 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
       rec.max_abs_q_err = rec.max_abs_q_err.cwiseMax((p.q - p.qd).cwiseAbs());
       rec.max_abs_dq_err = rec.max_abs_dq_err.cwiseMax((p.dq - p.dqd).cwiseAbs());
     }
-    rec.lyapunov(i, 0) = loop_.lyapunov_v();
-    for (int c = 0; c < 3; ++c) rec.lyapunov(i, c + 1) = q ? q[c] : std::nan("");
+    if (opt_.keep_lyapunov) {
+      rec.lyapunov(i, 0) = loop_.lyapunov_v();
+      for (int c = 0; c < 3; ++c) rec.lyapunov(i, c + 1) = q ? q[c] : std::nan("");
+    }
     if (i == rows - 1) rec.ise_q = q ? q[3] : std::nan("");
     if (sig) {
       auto row = sig->data.row(i);
       int c = 0;
       row[c++] = t;
-      auto put = [&](const Vec& v) {
-        for (int j = 0; j < v.size(); ++j) row[c++] = v[j];
+      auto put = [&](const auto& v) {  // a vector or an Eigen expression: no temporary
+        for (Eigen::Index j = 0; j < v.size(); ++j) row[c++] = v.coeff(j);
       };
       put(p.q);
       put(p.dq);

@@ -9,7 +9,7 @@ namespace {
 
 [[noreturn]] void fail(const std::string& field, double value, const std::string& rule) {
   std::string v;
-  append_number(v, value);  // shortest exact text: 0.0007, not 0.00069999999999999999
+  append_number(v, value);  // shortest exact text (to_chars): 7e-04, not 0.00069999999999999999
   throw InputError("scenario: " + field + " = " + v + ": " + rule);
 }
 
@@ -121,7 +121,9 @@ void validate(const Scenario& s) {
   const double N = t.T / t.grid_step;
   if (std::abs(N - std::round(N)) > 1e-9 * N)
     fail("time.grid_step", t.grid_step, "must divide time.T into a whole number of intervals");
-  if (N > 1e7) fail("time.grid_step", t.grid_step, "gives more than 1e7 grid intervals");
+  if (N > kMaxGridIntervals)
+    fail("time.grid_step", t.grid_step,
+         "gives more than " + std::to_string(kMaxGridIntervals) + " grid intervals over time.T");
 
   const SolverOptions& o = s.solver;
   positive("solver.rtol", o.rtol);
@@ -132,11 +134,44 @@ void validate(const Scenario& s) {
   if (o.max_order < 1 || o.max_order > 5)
     fail("solver.max_order", o.max_order, "must be in 1..5 (BDF)");
 
-  if (s.iterations < 1 || s.iterations > 100000)
-    fail("run.iterations", s.iterations, "must be in 1..100000");
+  if (s.iterations < 1 || s.iterations > kMaxIterations)
+    fail("run.iterations", s.iterations, "must be in 1.." + std::to_string(kMaxIterations));
   for (int k : s.store)
     if (k < 0 || k >= s.iterations)
       fail("run.store", k, "must name iterations in 0.." + std::to_string(s.iterations - 1));
+  // Stored signals: about (14 n + m + 1) doubles per grid point and stored iteration, per scheme.
+  const double bytes = 2.0 * static_cast<double>(stored_iterations(s).size()) * (N + 1) *
+                       (14.0 * n + 4) * sizeof(double);
+  if (bytes > kMaxSignalBytes)
+    fail("run.store", static_cast<double>(stored_iterations(s).size()),
+         "stored iterations at this grid would need more than 4 GiB");
+  if (s.name.empty() || s.name.find_first_not_of(
+                            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") !=
+                            std::string::npos ||
+      s.name[0] == '.')
+    throw InputError("scenario: name = '" + s.name +
+                     "': must be letters, digits, '_', '-', '.' (not first): it names the output folder");
+}
+
+std::vector<std::string> broken_assumptions(const Scenario& s) {
+  std::vector<std::string> out;
+  const Gains& g = s.controller.gains;
+  const Vec theta = make_arm(s.arm)->theta();
+  for (Eigen::Index i = 0; i < theta.size(); ++i)
+    if (std::abs(theta[i]) > g.thetabar) {
+      std::string v;
+      append_number(v, theta[i]);
+      out.push_back("|theta_" + std::to_string(i + 1) + "| = " + v +
+                    " exceeds controller.thetabar: the projection step (24) of the proof fails");
+    }
+  for (Eigen::Index j = 0; j < s.disturbance.bound.size(); ++j)
+    if (s.disturbance.bound[j] > g.dbar) {
+      std::string v;
+      append_number(v, s.disturbance.bound[j]);
+      out.push_back("disturbance.bound[" + std::to_string(j) + "] = " + v +
+                    " exceeds controller.dbar: the projection step (26) of the proof fails");
+    }
+  return out;
 }
 
 std::shared_ptr<const Manipulator> make_arm(const ArmSpec& spec) {

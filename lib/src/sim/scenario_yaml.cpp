@@ -42,11 +42,14 @@ struct Field {
 
   void map_with(const std::set<std::string>& allowed) const {
     if (!node.IsMap()) fail("must be a mapping with keys " + join(allowed));
+    std::set<std::string> seen;
     for (const auto& kv : node) {
       const std::string k = kv.first.as<std::string>();
+      const std::string where = path.empty() ? k : path + "." + k;
       if (!allowed.count(k))
-        throw InputError("scenario: " + (path.empty() ? k : path + "." + k) +
-                         ": unknown key (allowed here: " + join(allowed) + ")");
+        throw InputError("scenario: " + where + ": unknown key (allowed here: " + join(allowed) + ")");
+      if (!seen.insert(k).second)  // yaml-cpp keeps both; the first would silently win
+        throw InputError("scenario: " + where + ": given twice");
     }
   }
   size_t seq() const {
@@ -75,9 +78,12 @@ struct Field {
       }
     }
   }
-  long integer() const {
+  // A whole number in [lo, hi], reported as the user wrote it.
+  long integer(long lo, long hi) const {
     const double v = num();
-    if (v != std::floor(v) || std::abs(v) > 9e15) fail_value(str(), "must be a whole number");
+    const std::string range = "in " + std::to_string(lo) + ".." + std::to_string(hi);
+    if (v != std::floor(v)) fail_value(str(), "must be a whole number " + range);
+    if (v < static_cast<double>(lo) || v > static_cast<double>(hi)) fail_value(str(), "must be " + range);
     return static_cast<long>(v);
   }
   Vec vec() const {
@@ -229,20 +235,19 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
       if (o.has("rtol")) s.solver.rtol = o.at("rtol").num();
       if (o.has("atol")) s.solver.atol = o.at("atol").num();
       if (o.has("max_step")) s.solver.max_step = o.at("max_step").num();
-      if (o.has("max_steps")) s.solver.max_steps = o.at("max_steps").integer();
-      if (o.has("max_order")) s.solver.max_order = static_cast<int>(o.at("max_order").integer());
+      if (o.has("max_steps")) s.solver.max_steps = o.at("max_steps").integer(1, 1000000000L);
+      if (o.has("max_order")) s.solver.max_order = static_cast<int>(o.at("max_order").integer(1, 5));
     }
 
     const Field run = top.at("run");
     run.map_with({"iterations", "seed", "store"});
-    s.iterations = static_cast<int>(std::clamp(run.at("iterations").integer(), -1L, 1000000L));
-    const long seed = run.at("seed").integer();
-    if (seed < 0) run.at("seed").fail_value(std::to_string(seed), "must be >= 0");
-    s.seed = static_cast<std::uint64_t>(seed);
+    s.iterations = static_cast<int>(run.at("iterations").integer(1, kMaxIterations));
+    s.seed = static_cast<std::uint64_t>(run.at("seed").integer(0, kMaxSeed));
     if (run.has("store")) {
       const Field st = run.at("store");
       s.store.clear();
-      for (size_t i = 0; i < st.seq(); ++i) s.store.push_back(static_cast<int>(st.at(i).integer()));
+      for (size_t i = 0; i < st.seq(); ++i)
+        s.store.push_back(static_cast<int>(st.at(i).integer(0, s.iterations - 1)));
     }
     validate(s);
     return s;

@@ -14,7 +14,10 @@ void sat(const In& a, double abar, Out&& out) {
   for (Eigen::Index i = 0; i < a.size(); ++i) out[i] = sat(a[i], abar);
 }
 
-// (8): s_phi = s - phi sat_1(s / phi), zero inside the layer |s| <= phi.
-inline double dead_zone(double s, double phi) { return s - phi * sat(s / phi, 1.0); }
+// (8): s_phi = s - phi sat_1(s / phi), exactly zero inside the layer |s| <= phi (the formula
+// alone leaves rounding of order eps phi there).
+inline double dead_zone(double s, double phi) {
+  return std::abs(s) <= phi ? 0.0 : s - phi * sat(s / phi, 1.0);
+}
 
 }  // namespace ilc

@@ -25,8 +25,8 @@ std::string iterations_csv(const std::vector<RunResult>& runs, int n);
 std::string signals_csv(const std::vector<RunResult>& runs, int k);
 std::string summary_json(const Scenario& s, const std::vector<RunResult>& runs, const RunInfo& info);
 
-// Writes all of the above into dir (created if missing), each file atomically; returns the
-// paths written.
+// Writes all of the above into dir (which must exist), each file atomically; returns the paths
+// written. Callers that need the whole set to appear at once write into a StagedDirectory.
 std::vector<std::string> write_results(const std::string& dir, const Scenario& s,
                                        const Draws& draws, const std::vector<RunResult>& runs,
                                        const RunInfo& info);

@@ -14,8 +14,8 @@
 namespace ilc {
 
 struct SolverOptions {
-  double rtol = 1e-8;      // relative tolerance
-  double atol = 1e-10;     // absolute tolerance, every state component
+  double rtol = 1e-7;      // relative tolerance (states and quadratures)
+  double atol = 1e-9;      // absolute tolerance, every component
   double max_step = 0.0;   // 0: no limit
   long max_steps = 200000; // per integrate() call; more is a SolverError
   int max_order = 5;       // BDF order limit, 1..5

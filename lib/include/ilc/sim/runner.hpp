@@ -37,7 +37,7 @@ struct IterationRecord {
   double wall_seconds = 0.0;
   // Lyapunov pieces on the grid, columns: V_k (12), int |theta_k - theta|^2,
   // int sum_j (d_{j,m} - dhat_{j,k})^2, int s_phi^T s_phi. L_k = V + c1/(2 gamma1) + c2/(2 gamma2).
-  // Only V_k when the quadratures are off (the integral columns are then NaN).
+  // Empty unless RunOptions::keep_lyapunov; the integral columns are NaN without quadratures.
   Mat lyapunov;
   std::shared_ptr<const SignalTable> signals;  // only for stored iterations
 };
@@ -47,6 +47,9 @@ struct RunOptions {
   // needs them; they cost about a quarter of a run (measured, bench/bench_paper), so a caller
   // that only needs the metrics (e.g. a tuner) can switch them off.
   bool quadratures = true;
+  // Keep the Lyapunov pieces of every grid point in each record (IterationRecord::lyapunov):
+  // 32 bytes per grid point and iteration, which the verifier needs and nothing else does.
+  bool keep_lyapunov = false;
 };
 
 // Runs the iterations of one scheme, keeping the learned signals between them.

@@ -16,6 +16,11 @@
 
 namespace ilc {
 
+constexpr long kMaxIterations = 100000;
+constexpr long kMaxSeed = 9007199254740992L;  // 2^53: every seed is exact in YAML, JSON and CSV
+constexpr long kMaxGridIntervals = 1000000;
+constexpr double kMaxSignalBytes = 4.0 * (1 << 30);  // stored signal tables of one run
+
 struct ArmSpec {
   std::string type = "planar_2link";
   Planar2LinkParams planar_2link;
@@ -51,6 +56,11 @@ struct Scenario {
 
 // Throws InputError naming the field, the value and the rule broken.
 void validate(const Scenario& s);
+
+// The assumptions Theorem 1's proof makes that a valid scenario may still break (a user may
+// break them on purpose, to see what happens): |theta_i| <= thetabar for (24), d_{j,m} <= dbar
+// for (26). One sentence per broken assumption; empty when all hold.
+std::vector<std::string> broken_assumptions(const Scenario& s);
 
 std::shared_ptr<const Manipulator> make_arm(const ArmSpec& spec);
 
