@@ -28,6 +28,10 @@ int main(int argc, char** argv) {
   s->add_option("--seed", sim.seed, "Seed of the random draws (default: the scenario's run.seed)")
       ->check(CLI::Range(0LL, 9007199254740992LL));
   s->add_option("--out", sim.out, "Output folder (default: results/<scenario name>)");
+  s->add_option("--store", sim.store,
+                "Iterations whose full signals are written as signals_k<K>.csv, e.g. --store 0,10,20 "
+                "(default: the scenario's run.store, else the last two)")
+      ->delimiter(',');
   s->add_flag("!--no-plots", sim.plots, "Do not make the PNG plots (gnuplot is then not needed)");
   s->add_option("--replay", sim.replay,
                 "Replay the random numbers of a draws.csv exactly instead of drawing from the seed")

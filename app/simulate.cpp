@@ -32,6 +32,7 @@ int simulate(const SimulateOptions& o) {
                                    [&](int k) { return k >= s.iterations; }),
                     s.store.end());
     }
+    if (!o.store.empty()) s.store = o.store;  // checked against the iterations by validate()
     if (o.seed && !o.replay.empty())
       throw InputError("--seed and --replay: give one; a replayed run takes its numbers from the file");
     if (o.seed) s.seed = static_cast<std::uint64_t>(*o.seed);

@@ -3,6 +3,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace ilc::app {
 
@@ -14,6 +15,7 @@ struct SimulateOptions {
   std::string out;               // empty: results/<scenario name>
   bool plots = true;
   std::string replay;            // draws.csv to replay instead of drawing from the seed
+  std::vector<int> store;        // iterations whose signals are written (default: the scenario's)
   std::string command_line;
 };
 

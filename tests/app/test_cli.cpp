@@ -188,3 +188,15 @@ BOOST_AUTO_TEST_CASE(a_folder_that_is_not_an_earlier_output_is_never_replaced) {
   BOOST_TEST(contains(r.output, "it is not an earlier output"), r.output);
   BOOST_TEST(read(d / "thesis.tex") == "precious");
 }
+
+BOOST_AUTO_TEST_CASE(store_chooses_the_signal_files) {
+  TempDir d;
+  Result r = run("simulate --iterations 4 --store 0,2 --no-plots --scheme error-tracking --out " + (d / "out"));
+  BOOST_REQUIRE_MESSAGE(r.code == 0, r.output);
+  BOOST_TEST(fs::exists(d / "out/signals_k0.csv"));
+  BOOST_TEST(fs::exists(d / "out/signals_k2.csv"));
+  BOOST_TEST(!fs::exists(d / "out/signals_k3.csv"));
+  r = run("simulate --iterations 4 --store 7 --no-plots --out " + (d / "out2"));
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(contains(r.output, "run.store = 7: must name iterations in 0..3"), r.output);
+}

@@ -3,6 +3,7 @@
 #define BOOST_TEST_MODULE scenario
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
 #include <fstream>
 #include <regex>
 #include <string>
@@ -160,4 +161,26 @@ BOOST_AUTO_TEST_CASE(broken_theorem_assumptions_are_named_not_refused) {
   BOOST_TEST(w[0].find("|theta_1| = 1 exceeds controller.thetabar") != std::string::npos, w[0]);
   const Scenario d = parse_scenario(paper_with("  dbar: 5", "  dbar: 0.25"), "t.yaml");
   BOOST_TEST(broken_assumptions(d).size() == 2u);  // both d_{j,m} = 0.5 > 0.25
+}
+
+BOOST_AUTO_TEST_CASE(schedules_same_and_cycle) {
+  // A user's references: one set every iteration, or a cycle through three.
+  const std::string same = paper_with("  schedule: alternating", "  schedule: same");
+  const size_t odd = same.find("    - - {type: polynomial");
+  const size_t end = same.find("\ninitial_state:");
+  const Scenario s = parse_scenario(same.substr(0, odd) + same.substr(end + 1), "same.yaml");
+  BOOST_TEST(s.references.sets.size() == 1u);
+  BOOST_TEST(&s.references.set_for(0) == &s.references.set_for(7));
+
+  std::string cyc = paper_with("  schedule: alternating", "  schedule: cycle");
+  const size_t at = cyc.find("\ninitial_state:");
+  cyc.insert(at, "\n    - - {type: sinusoid, offset: 0.3, amplitude: 0.2, omega: 1.5, phase: 0.1, function: sin}"
+                 "\n      - {type: polynomial, coefficients: [0.5]}");
+  const Scenario c = parse_scenario(cyc, "cycle.yaml");
+  BOOST_REQUIRE_EQUAL(c.references.sets.size(), 3u);
+  for (int k = 0; k < 9; ++k) BOOST_TEST(&c.references.set_for(k) == &c.references.sets[k % 3]);
+  const JointReference& r = c.references.set_for(5)[0];  // k = 5 -> the third set
+  double q, dq, ddq;
+  r.eval(2.0, q, dq, ddq);
+  BOOST_TEST(q == 0.3 + 0.2 * std::sin(1.5 * 2.0 + 0.1));
 }

@@ -142,7 +142,7 @@ CvodesPlant::CvodesPlant(CvodesPlant&&) noexcept = default;
 CvodesPlant& CvodesPlant::operator=(CvodesPlant&&) noexcept = default;
 
 void CvodesPlant::integrate(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
-                            const Sampler& sample) {
+                            const Sampler& sample, bool quad_every_point) {
   Impl& d = *impl_;
   if (sys.state_dim() != d.nx || sys.quad_dim() != d.nq)
     throw SolverError("CvodesPlant: system dimensions differ from the plant's");
@@ -161,7 +161,8 @@ void CvodesPlant::integrate(OdeSystem& sys, const double* x0, const std::vector<
 
   const double* x = N_VGetArrayPointer(d.ytmp.get());
   const double* q = d.nq > 0 ? N_VGetArrayPointer(d.yqtmp.get()) : nullptr;
-  sample(0, t0, N_VGetArrayPointer(d.y.get()), d.nq > 0 ? N_VGetArrayPointer(d.yq.get()) : nullptr);
+  sample(0, t0, N_VGetArrayPointer(d.y.get()),
+         d.nq > 0 && quad_every_point ? N_VGetArrayPointer(d.yq.get()) : nullptr);
   const int n = static_cast<int>(grid.size());
   int next = 1;
   double t = t0;
@@ -176,8 +177,9 @@ void CvodesPlant::integrate(OdeSystem& sys, const double* x0, const std::vector<
     while (next < n && grid[static_cast<size_t>(next)] <= t) {
       const double ti = grid[static_cast<size_t>(next)];
       d.check(CVodeGetDky(mem, ti, 0, d.ytmp.get()), "CVodeGetDky", ti);
-      if (d.nq > 0) d.check(CVodeGetQuadDky(mem, ti, 0, d.yqtmp.get()), "CVodeGetQuadDky", ti);
-      sample(next, ti, x, q);
+      const bool with_quad = d.nq > 0 && (quad_every_point || next == n - 1);
+      if (with_quad) d.check(CVodeGetQuadDky(mem, ti, 0, d.yqtmp.get()), "CVodeGetQuadDky", ti);
+      sample(next, ti, x, with_quad ? q : nullptr);
       ++next;
     }
   }

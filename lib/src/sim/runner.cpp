@@ -117,7 +117,7 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
       put(p.dist);
       put(p.theta);
     }
-  });
+  }, opt_.keep_lyapunov);
   std::swap(prev_, next_);
   rec.stats = plant_.stats();
   rec.signals = sig;

@@ -39,10 +39,12 @@ class CvodesPlant {
   CvodesPlant(const CvodesPlant&) = delete;
   CvodesPlant& operator=(const CvodesPlant&) = delete;
 
-  // Integrates sys from x0 at grid.front() to grid.back(); quadratures start at 0.
+  // Integrates sys from x0 at grid.front() to grid.back(); quadratures start at 0 and are
+  // passed to sample() at every grid point, or, with quad_every_point false, only at the last
+  // one (nullptr before; dense output of the quadratures costs as much as of the state).
   // Throws SolverError on any CVODES failure.
   void integrate(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
-                 const Sampler& sample);
+                 const Sampler& sample, bool quad_every_point = true);
 
   SolverStats stats() const;  // of the last integrate()
 
