@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "simulate.hpp"
+#include "verify.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"ilc-toolkit: error-tracking adaptive iterative learning control for robot arms.\n"
@@ -37,6 +38,28 @@ int main(int argc, char** argv) {
                 "Replay the random numbers of a draws.csv exactly instead of drawing from the seed")
       ->check(CLI::ExistingFile);
 
+  ilc::app::VerifyOptions ver;
+  ver.command_line = sim.command_line;
+  CLI::App* v = app.add_subcommand(
+      "verify",
+      "Check Theorem 1 numerically on a scenario (default: the embedded paper scenario) for the\n"
+      "error-tracking scheme: Properties 1-2, characteristics (a)-(c), the bounds (35)-(36) per\n"
+      "iteration, the Lyapunov decrease (21)/(27)/(28), the bound on L_0, boundedness. Violations\n"
+      "are rerun with rtol/10 and half the grid and classified as real or numerical artefacts.\n"
+      "Writes report.json. Exit codes: 0 every claim holds, 1 a claim is violated, 2 bad input,\n"
+      "3 the check could not be completed (a simulation failed).");
+  v->add_option("scenario", ver.scenario, "Scenario YAML file (default: the embedded paper scenario)")
+      ->check(CLI::ExistingFile);
+  v->add_option("--iterations", ver.iterations, "Iterations K, k = 0..K-1 (default: the scenario's)")
+      ->check(CLI::Range(1, 100000));
+  v->add_option("--seed", ver.seed, "Seed of the random draws (default: the scenario's run.seed)")
+      ->check(CLI::Range(0LL, 9007199254740992LL));
+  v->add_option("--property-points", ver.property_points,
+                "Random states at which Properties 1 and 2 are checked")
+      ->check(CLI::Range(1, 10000000))
+      ->capture_default_str();
+  v->add_option("--out", ver.out, "Output folder (default: results/<scenario name>_verify)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -48,5 +71,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (s->parsed()) return ilc::app::simulate(sim);
+  if (v->parsed()) return ilc::app::verify(ver);
   return 2;
 }

@@ -66,6 +66,14 @@ json scenario_json(const Scenario& s) {
       {"run", {{"iterations", s.iterations}, {"seed", s.seed}, {"store", stored_iterations(s)}}}};
 }
 
+json versions() {
+  return {{"toolkit", toolkit_version()},
+          {"sundials", SUNDIALS_VERSION},
+          {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." + std::to_string(EIGEN_MAJOR_VERSION) +
+                        "." + std::to_string(EIGEN_MINOR_VERSION)},
+          {"compiler", __VERSION__}};
+}
+
 }  // namespace
 
 std::string iterations_csv(const std::vector<RunResult>& runs, int n) {
@@ -154,11 +162,7 @@ std::string summary_json(const Scenario& s, const std::vector<RunResult>& runs, 
         {"iterations", its}};
   }
   json j = {{"toolkit", {{"name", "ilc-toolkit"}, {"version", toolkit_version()}}},
-            {"versions", {{"sundials", SUNDIALS_VERSION},
-                          {"eigen", std::to_string(EIGEN_WORLD_VERSION) + "." +
-                                        std::to_string(EIGEN_MAJOR_VERSION) + "." +
-                                        std::to_string(EIGEN_MINOR_VERSION)},
-                          {"compiler", __VERSION__}}},
+            {"versions", versions()},
             {"scenario_source", info.scenario_source},
             {"draws_source", info.draws_source},
             {"command_line", info.command_line},
@@ -169,6 +173,10 @@ std::string summary_json(const Scenario& s, const std::vector<RunResult>& runs, 
             {"schemes", schemes}};
   return j.dump(2) + "\n";
 }
+
+std::string scenario_json_text(const Scenario& s) { return scenario_json(s).dump(); }
+
+std::string versions_json_text() { return versions().dump(); }
 
 std::vector<std::string> write_results(const std::string& dir, const Scenario& s,
                                        const Draws& draws, const std::vector<RunResult>& runs,

@@ -1,5 +1,6 @@
 #include "ilc/sim/runner.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
 
@@ -60,7 +61,8 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
   rec.max_abs_s.setZero(n);
   rec.max_abs_tau.setZero(n);
   const int rows = static_cast<int>(grid_.size());
-  if (opt_.keep_lyapunov) rec.lyapunov.resize(rows, 4);
+  if (opt_.keep_lyapunov) rec.lyapunov.resize(rows, 6);
+  Eigen::SelfAdjointEigenSolver<Mat> eig(n);
   std::shared_ptr<SignalTable> sig;
   if (keep_signals) {
     sig = std::make_shared<SignalTable>();
@@ -93,6 +95,9 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
     if (opt_.keep_lyapunov) {
       rec.lyapunov(i, 0) = loop_.lyapunov_v();
       for (int c = 0; c < 3; ++c) rec.lyapunov(i, c + 1) = q ? q[c] : std::nan("");
+      rec.lyapunov(i, 4) = p.s_phi.squaredNorm();
+      eig.compute(p.M, Eigen::EigenvaluesOnly);
+      rec.lyapunov(i, 5) = eig.eigenvalues().minCoeff();
     }
     if (i == rows - 1) rec.ise_q = q ? q[3] : std::nan("");
     if (sig) {

@@ -24,6 +24,10 @@ std::string iterations_csv(const std::vector<RunResult>& runs, int n);
 // Rows of every run that stored iteration k, with a leading scheme column.
 std::string signals_csv(const std::vector<RunResult>& runs, int k);
 std::string summary_json(const Scenario& s, const std::vector<RunResult>& runs, const RunInfo& info);
+// The scenario with every setting, as JSON text (summary.json's "scenario", other reports').
+std::string scenario_json_text(const Scenario& s);
+// Toolkit, SUNDIALS, Eigen and compiler versions, as JSON text.
+std::string versions_json_text();
 
 // Writes all of the above into dir (which must exist), each file atomically; returns the paths
 // written. Callers that need the whole set to appear at once write into a StagedDirectory.

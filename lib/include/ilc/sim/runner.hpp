@@ -35,8 +35,9 @@ struct IterationRecord {
   double ise_q = 0.0;              // int_0^T |q~|^2 dt (CVODES quadrature; NaN when off)
   SolverStats stats;
   double wall_seconds = 0.0;
-  // Lyapunov pieces on the grid, columns: V_k (12), int |theta_k - theta|^2,
-  // int sum_j (d_{j,m} - dhat_{j,k})^2, int s_phi^T s_phi. L_k = V + c1/(2 gamma1) + c2/(2 gamma2).
+  // Lyapunov pieces on the grid, columns: 0 V_k (12), 1 int |theta_k - theta|^2,
+  // 2 int sum_j (d_{j,m} - dhat_{j,k})^2, 3 int s_phi^T s_phi, 4 s_phi^T s_phi, 5 the smallest
+  // eigenvalue of M(q). L_k = V + c1/(2 gamma1) + c2/(2 gamma2) (21).
   // Empty unless RunOptions::keep_lyapunov; the integral columns are NaN without quadratures.
   Mat lyapunov;
   std::shared_ptr<const SignalTable> signals;  // only for stored iterations

@@ -1,0 +1,65 @@
+#include "verify.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "ilc/io/atomic_file.hpp"
+#include "ilc/sim/scenario_yaml.hpp"
+#include "ilc/verify/verify.hpp"
+
+namespace ilc::app {
+
+int verify(const VerifyOptions& o) {
+  Scenario s;
+  try {
+    s = o.scenario.empty() ? paper_scenario() : load_scenario_file(o.scenario);
+    if (o.iterations) s.iterations = *o.iterations;
+    if (o.seed) s.seed = static_cast<std::uint64_t>(*o.seed);
+    s.store.clear();
+    validate(s);
+  } catch (const InputError& e) {
+    std::cerr << "ilc verify: " << e.what() << "\n";
+    return 2;
+  }
+  const std::string out = o.out.empty() ? "results/" + s.name + "_verify" : o.out;
+  try {
+    check_output_folder(out, "report.json");
+  } catch (const std::exception& e) {
+    std::cerr << "ilc verify: --out: " << e.what() << "\n";
+    return 2;
+  }
+  for (const std::string& w : broken_assumptions(s)) std::cerr << "ilc verify: warning: " << w << "\n";
+
+  ilc::verify::Report rep;
+  try {
+    std::fprintf(stderr, "ilc verify: simulating %d iterations of the error-tracking scheme...\n",
+                 s.iterations);
+    ilc::verify::Options opt;
+    opt.property_points = o.property_points;
+    rep = ilc::verify::run(s, opt);
+    StagedDirectory staged(out, "report.json");
+    write_file_atomic((std::filesystem::path(staged.path()) / "report.json").string(),
+                      ilc::verify::report_json(rep, o.command_line));
+    staged.commit();
+  } catch (const SolverError& e) {
+    std::cerr << "ilc verify: could not complete: simulation failed: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "ilc verify: could not complete: " << e.what() << "\n";
+    return 3;
+  }
+
+  std::printf("%-22s %-9s %13s %11s  %s\n", "claim", "status", "margin", "relative", "worst case / classification");
+  for (const auto& c : rep.claims) {
+    std::printf("%-22s %-9s %13.4e %10.3g%%  %s%s\n", c.id.c_str(), c.holds ? "holds" : "VIOLATED",
+                c.margin, 100 * c.margin / c.scale, c.worst_at.c_str(),
+                c.classification.empty() ? "" : ("; " + c.classification).c_str());
+  }
+  std::printf("%s; report in %s\n", rep.all_hold ? "every claim holds" : "some claims are violated",
+              std::filesystem::absolute(std::filesystem::path(out) / "report.json").string().c_str());
+  return rep.all_hold ? 0 : 1;
+}
+
+}  // namespace ilc::app

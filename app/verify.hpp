@@ -1,0 +1,22 @@
+// `ilc verify`: check Theorem 1's claims on a scenario and write report.json.
+#pragma once
+
+#include <optional>
+#include <string>
+
+namespace ilc::app {
+
+struct VerifyOptions {
+  std::string scenario;  // empty: the embedded paper scenario
+  std::optional<int> iterations;
+  std::optional<long long> seed;
+  std::string out;       // empty: results/<scenario name>_verify
+  int property_points = 2000;
+  std::string command_line;
+};
+
+// 0 every claim holds, 1 a claim is violated, 2 bad input, 3 the check could not be completed
+// (a simulation failed).
+int verify(const VerifyOptions& o);
+
+}  // namespace ilc::app

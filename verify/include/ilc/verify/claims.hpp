@@ -1,0 +1,47 @@
+// The claims of the paper that `ilc verify` checks, each as a Claim with a status, a margin
+// (>= 0 exactly when the claim holds, in the claim's unit) and where the worst case sits.
+#pragma once
+
+#include <cstdint>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "ilc/model/manipulator.hpp"
+#include "ilc/sim/runner.hpp"
+#include "ilc/sim/scenario.hpp"
+
+namespace ilc::verify {
+
+struct Claim {
+  std::string id;         // e.g. "bound_q"
+  std::string statement;  // the claim with its equation number
+  bool holds = true;
+  double margin = 0.0;    // >= 0 iff holds
+  double scale = 1.0;     // what the margin is measured against (margin / scale is relative)
+  std::string unit;
+  std::string worst_at;   // "k = 20, t = 1.954 s, joint 2"
+  std::vector<double> per_iteration;  // margin of each iteration, where the claim is per iteration
+  int first_holding_iteration = -1;   // from which the claim holds through the last; -1 never
+  // For a violation: the same claim rerun with tolerances ten times tighter and half the grid.
+  double refined_margin = std::numeric_limits<double>::quiet_NaN();
+  std::string classification;  // "", "real", "numerical artefact", "inconclusive"
+  std::string note;
+};
+
+// Claim 1. Property 1, x^T (Mdot - 2C) x = 0, and Property 2, W theta = M v' + C v + G, at
+// `points` random states (seeded) and at every grid state of the given signal tables.
+// Tolerance 1e-10 relative: exact identities, so only rounding may remain.
+std::vector<Claim> check_properties(const Manipulator& model, std::uint64_t seed, int points,
+                                    const std::vector<const SignalTable*>& along);
+
+// Claims 2-5 on one run of the error-tracking scheme (recorded with RunOptions::keep_lyapunov
+// and the quadratures on): characteristics (a)-(c) and V_k(0) = 0; the bounds (36) and (35) per
+// iteration; the decrease (21)/(27), the sum bound (28) and the bound on L_0 (Part B); and the
+// boundedness of the signals.
+std::vector<Claim> check_run(const Scenario& s, const RunResult& run);
+
+// L_k(t_i) of (21) from a record's Lyapunov columns.
+Vec lyapunov_functional(const Scenario& s, const IterationRecord& r);
+
+}  // namespace ilc::verify

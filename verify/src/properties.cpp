@@ -1,0 +1,99 @@
+// Claim 1: Properties 1 and 2 of the arm model.
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "ilc/verify/claims.hpp"
+
+namespace ilc::verify {
+namespace {
+
+constexpr double kTolerance = 1e-10;  // relative: both are identities, only rounding remains
+
+struct Worst {
+  double value = 0.0;
+  std::string where;
+};
+
+}  // namespace
+
+std::vector<Claim> check_properties(const Manipulator& model, std::uint64_t seed, int points,
+                                    const std::vector<const SignalTable*>& along) {
+  const int n = model.dof(), m = model.num_params();
+  const Vec theta = model.theta();
+  Mat M(n, n), Md(n, n), C(n, n), W(n, m);
+  Vec G(n), x(n), v(n), dv(n);
+  std::mt19937_64 gen(seed);
+  std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-5.0, 5.0), unit(-1.0, 1.0);
+  Worst p1, p2;
+
+  auto check_at = [&](const Vec& q, const Vec& dq, const std::string& where) {
+    for (int j = 0; j < n; ++j) {
+      x[j] = unit(gen);
+      v[j] = rate(gen);
+      dv[j] = rate(gen);
+    }
+    model.mass(q, M);
+    model.mass_dot(q, dq, Md);
+    model.coriolis(q, dq, C);
+    model.gravity(q, G);
+    model.regressor(q, dq, v, dv, W);
+    // Property 1, relative to the size of the two terms it balances
+    const double r1 = std::abs(x.dot((Md - 2 * C) * x)) /
+                      (x.squaredNorm() * (Md.norm() + 2 * C.norm()) + 1e-300);
+    if (r1 >= p1.value) p1 = {r1, where};
+    // Property 2, relative to the largest term of M v' + C v + G
+    const Vec rhs = M * dv + C * v + G;
+    const double scale = (M * dv).cwiseAbs().maxCoeff() + (C * v).cwiseAbs().maxCoeff() +
+                         G.cwiseAbs().maxCoeff() + 1e-300;
+    const double r2 = (W * theta - rhs).cwiseAbs().maxCoeff() / scale;
+    if (r2 >= p2.value) p2 = {r2, where};
+  };
+
+  Vec q(n), dq(n);
+  for (int i = 0; i < points; ++i) {
+    for (int j = 0; j < n; ++j) {
+      q[j] = angle(gen);
+      dq[j] = rate(gen);
+    }
+    check_at(q, dq, "random state " + std::to_string(i) + " (seed " + std::to_string(seed) + ")");
+  }
+  int along_points = 0;
+  for (const SignalTable* t : along) {
+    std::vector<int> qc, dqc;
+    for (int j = 1; j <= n; ++j) {
+      qc.push_back(t->column("q_" + std::to_string(j)));
+      dqc.push_back(t->column("dq_" + std::to_string(j)));
+    }
+    for (Eigen::Index r = 0; r < t->data.rows(); ++r) {
+      for (int j = 0; j < n; ++j) {
+        q[j] = t->data(r, qc[j]);
+        dq[j] = t->data(r, dqc[j]);
+      }
+      std::ostringstream where;
+      where << "trajectory state at t = " << t->data(r, 0) << " s";
+      check_at(q, dq, where.str());
+      ++along_points;
+    }
+  }
+  const std::string count = std::to_string(points) + " random states and " +
+                            std::to_string(along_points) + " states along the simulated runs";
+  Claim c1, c2;
+  c1.id = "property1";
+  c1.statement = "Property 1: x^T (Mdot - 2C) x = 0 (C in Christoffel form)";
+  c2.id = "property2";
+  c2.statement = "Property 2 (2): W(q, q', v, v') theta = M v' + C v + G";
+  for (auto [c, w] : {std::pair{&c1, &p1}, std::pair{&c2, &p2}}) {
+    c->margin = kTolerance - w->value;
+    c->scale = kTolerance;
+    c->holds = c->margin >= 0;
+    c->unit = "relative residual below tolerance 1e-10";
+    std::ostringstream os;
+    os << w->where << ", relative residual " << std::scientific << w->value;
+    c->worst_at = os.str();
+    c->note = "checked at " + count;
+  }
+  return {c1, c2};
+}
+
+}  // namespace ilc::verify
