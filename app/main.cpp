@@ -58,6 +58,12 @@ int main(int argc, char** argv) {
                 "Random states at which Properties 1 and 2 are checked")
       ->check(CLI::Range(1, 10000000))
       ->capture_default_str();
+  v->add_option("--draws", ver.draws,
+                "Monte Carlo draws of initial errors and disturbances: seeds S, S+1, ..., S+N-1")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  v->add_option("--threads", ver.threads, "Threads for the draws (default: all cores); results do not depend on it")
+      ->check(CLI::Range(0, 256));
   v->add_option("--out", ver.out, "Output folder (default: results/<scenario name>_verify)");
 
   try {

@@ -34,10 +34,12 @@ int verify(const VerifyOptions& o) {
 
   ilc::verify::Report rep;
   try {
-    std::fprintf(stderr, "ilc verify: simulating %d iterations of the error-tracking scheme...\n",
-                 s.iterations);
+    std::fprintf(stderr, "ilc verify: simulating %d iterations of the error-tracking scheme, %d draw%s...\n",
+                 s.iterations, o.draws, o.draws > 1 ? "s" : "");
     ilc::verify::Options opt;
     opt.property_points = o.property_points;
+    opt.draws = o.draws;
+    opt.threads = o.threads;
     rep = ilc::verify::run(s, opt);
     StagedDirectory staged(out, "report.json");
     write_file_atomic((std::filesystem::path(staged.path()) / "report.json").string(),
@@ -56,6 +58,16 @@ int verify(const VerifyOptions& o) {
     std::printf("%-22s %-9s %13.4e %10.3g%%  %s%s\n", c.id.c_str(), c.holds ? "holds" : "VIOLATED",
                 c.margin, 100 * c.margin / c.scale, c.worst_at.c_str(),
                 c.classification.empty() ? "" : ("; " + c.classification).c_str());
+  }
+  if (!rep.monte_carlo.empty()) {
+    std::printf("\nover %d draws (seeds %llu..%llu):\n%-22s %8s %13s %12s %13s  %s\n", rep.draws,
+                static_cast<unsigned long long>(s.seed),
+                static_cast<unsigned long long>(s.seed + rep.draws - 1), "claim", "holds",
+                "worst margin", "worst seed", "median", "classification of the worst");
+    for (const auto& m : rep.monte_carlo)
+      std::printf("%-22s %4d/%-3d %13.4e %12llu %13.4e  %s\n", m.id.c_str(), m.holds, rep.draws,
+                  m.worst_margin, static_cast<unsigned long long>(m.worst_seed), m.median_margin,
+                  m.classification.c_str());
   }
   std::printf("%s; report in %s\n", rep.all_hold ? "every claim holds" : "some claims are violated",
               std::filesystem::absolute(std::filesystem::path(out) / "report.json").string().c_str());

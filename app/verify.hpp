@@ -12,6 +12,8 @@ struct VerifyOptions {
   std::optional<long long> seed;
   std::string out;       // empty: results/<scenario name>_verify
   int property_points = 2000;
+  int draws = 1;
+  int threads = 0;
   std::string command_line;
 };
 

@@ -2,4 +2,5 @@
 add_library(ilc_verify src/claims.cpp src/properties.cpp src/verify.cpp)
 add_library(ilc::verify ALIAS ilc_verify)
 target_include_directories(ilc_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
-target_link_libraries(ilc_verify PUBLIC ilc::ilc PRIVATE $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)
+find_package(Threads REQUIRED)
+target_link_libraries(ilc_verify PUBLIC ilc::ilc PRIVATE Threads::Threads $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)

@@ -170,3 +170,25 @@ BOOST_AUTO_TEST_CASE(command_exit_codes_and_report) {
   BOOST_TEST(run_ilc("verify --iterations 0", out) == 2);
   fs::remove_all(d);
 }
+
+BOOST_AUTO_TEST_CASE(monte_carlo_results_do_not_depend_on_the_thread_count) {
+  namespace fs = std::filesystem;
+  const fs::path d = fs::temp_directory_path() / ("ilc_verify_mc_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  auto report = [&](int threads) {
+    std::string out;
+    const std::string dir = (d / std::to_string(threads)).string();
+    run_ilc("verify --iterations 2 --property-points 50 --draws 4 --threads " + std::to_string(threads) +
+                " --out " + dir, out);
+    std::ifstream in(dir + "/report.json");
+    std::stringstream kept;
+    for (std::string line; std::getline(in, line);)  // all but wall time and the command line
+      if (line.find("wall_seconds") == std::string::npos && line.find("command_line") == std::string::npos)
+        kept << line << "\n";
+    return kept.str();
+  };
+  const std::string one = report(1), two = report(2);
+  BOOST_TEST(one.find("\"holds_in_draws\"") != std::string::npos);
+  BOOST_TEST((one == two));
+  fs::remove_all(d);
+}

@@ -1,6 +1,10 @@
 #include "ilc/verify/verify.hpp"
 
+#include <algorithm>
+#include <atomic>
 #include <chrono>
+#include <mutex>
+#include <thread>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -29,14 +33,34 @@ std::string classify(double base, double refined) {
   return os.str();
 }
 
+// Every violated claim of claims 2-5 is rerun once with refined numerics and classified.
+void classify_violations(const Scenario& s, std::vector<Claim>& claims) {
+  bool any = false;
+  for (const Claim& c : claims) any = any || (!c.holds && c.id.rfind("property", 0) != 0);
+  if (!any) return;
+  Scenario fine = refined(s);
+  fine.store = {fine.iterations - 1};
+  const std::vector<Claim> again = check_run(fine, simulate(fine));
+  for (Claim& c : claims) {
+    if (c.holds) continue;
+    for (const Claim& a : again)
+      if (a.id == c.id) {
+        c.refined_margin = a.margin;
+        c.classification = classify(c.margin, a.margin);
+      }
+  }
+}
+
 }  // namespace
 
 Report run(const Scenario& scenario, const Options& o) {
   const auto start = std::chrono::steady_clock::now();
+  if (o.draws < 1) throw InputError("--draws " + std::to_string(o.draws) + ": must be >= 1");
   Report rep;
   rep.scenario = scenario;
+  rep.draws = o.draws;
   Scenario& s = rep.scenario;
-  // Every iteration's signals, so Properties 1 and 2 are checked along the whole run.
+  // Every iteration's signals of draw 0, so Properties 1 and 2 are checked along its whole run.
   s.store.clear();
   if (s.iterations <= 200)
     for (int k = 0; k < s.iterations; ++k) s.store.push_back(k);
@@ -48,23 +72,70 @@ Report run(const Scenario& scenario, const Options& o) {
     if (r.signals) along.push_back(r.signals.get());
   rep.claims = check_properties(*make_arm(s.arm), s.seed, o.property_points, along);
   for (Claim& c : check_run(s, base)) rep.claims.push_back(c);
+  classify_violations(s, rep.claims);
 
-  bool any = false;
-  for (const Claim& c : rep.claims) any = any || (!c.holds && c.id.rfind("property", 0) != 0);
-  if (any) {  // rerun once with refined numerics and classify every violation of claims 2-5
-    Scenario fine = refined(s);
-    fine.store = {fine.iterations - 1};
-    const std::vector<Claim> again = check_run(fine, simulate(fine));
-    for (Claim& c : rep.claims) {
-      if (c.holds) continue;
-      for (const Claim& a : again)
-        if (a.id == c.id) {
-          c.refined_margin = a.margin;
-          c.classification = classify(c.margin, a.margin);
+  if (o.draws > 1) {
+    // Draws 1..N-1 in parallel; each result goes to its own slot, so the report does not depend
+    // on the thread count or the order in which threads finish.
+    std::vector<std::vector<Claim>> per_draw(static_cast<size_t>(o.draws));
+    per_draw[0] = rep.claims;
+    std::atomic<int> next{1};
+    std::exception_ptr failure;
+    std::mutex failure_lock;
+    const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+    const int threads = std::min(o.draws - 1, o.threads > 0 ? o.threads : static_cast<int>(hw));
+    auto work = [&] {
+      for (int d; (d = next++) < o.draws;) {
+        try {
+          Scenario sd = s;
+          sd.seed = s.seed + static_cast<std::uint64_t>(d);
+          sd.store = {sd.iterations - 1};
+          per_draw[static_cast<size_t>(d)] = check_run(sd, simulate(sd));
+        } catch (...) {
+          std::lock_guard<std::mutex> g(failure_lock);
+          if (!failure) failure = std::current_exception();
+        }
+      }
+    };
+    std::vector<std::thread> pool;
+    for (int t = 0; t < threads; ++t) pool.emplace_back(work);
+    for (auto& t : pool) t.join();
+    if (failure) std::rethrow_exception(failure);
+
+    for (size_t c = 2; c < rep.claims.size(); ++c) {  // claims 2-5; Properties are per model
+      MonteCarloClaim m;
+      m.id = rep.claims[c].id;
+      std::vector<double> margins;
+      m.worst_margin = std::numeric_limits<double>::infinity();
+      for (int d = 0; d < o.draws; ++d) {
+        const Claim& x = per_draw[static_cast<size_t>(d)][c - 2 + (d == 0 ? 2 : 0)];
+        margins.push_back(x.margin);
+        m.holds += x.holds ? 1 : 0;
+        if (x.margin < m.worst_margin) {
+          m.worst_margin = x.margin;
+          m.worst_seed = s.seed + static_cast<std::uint64_t>(d);
+        }
+      }
+      std::nth_element(margins.begin(), margins.begin() + margins.size() / 2, margins.end());
+      m.median_margin = margins[margins.size() / 2];
+      rep.monte_carlo.push_back(m);
+    }
+    // The worst draw of each violated claim, rerun with refined numerics.
+    for (MonteCarloClaim& m : rep.monte_carlo) {
+      if (m.worst_margin >= 0) continue;
+      Scenario sd = s;
+      sd.seed = m.worst_seed;
+      sd.store = {sd.iterations - 1};
+      Scenario fine = refined(sd);
+      for (const Claim& a : check_run(fine, simulate(fine)))
+        if (a.id == m.id) {
+          m.refined_margin = a.margin;
+          m.classification = classify(m.worst_margin, a.margin);
         }
     }
   }
   for (const Claim& c : rep.claims) rep.all_hold = rep.all_hold && c.holds;
+  for (const MonteCarloClaim& m : rep.monte_carlo) rep.all_hold = rep.all_hold && m.holds == o.draws;
   rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rep;
 }
@@ -89,6 +160,18 @@ std::string report_json(const Report& r, const std::string& command_line) {
                       {"classification", c.classification},
                       {"note", c.note}});
   }
+  json mc = json::array();
+  for (const MonteCarloClaim& m : r.monte_carlo)
+    mc.push_back({{"id", m.id},
+                  {"holds_in_draws", m.holds},
+                  {"draws", r.draws},
+            {"monte_carlo", mc},
+            {"monte_carlo_seeds", "draw d uses seed + d, d = 0..draws-1; draw 0 is reported in full"},
+                  {"worst_margin", num(m.worst_margin)},
+                  {"worst_seed", m.worst_seed},
+                  {"median_margin", num(m.median_margin)},
+                  {"refined_margin", num(m.refined_margin)},
+                  {"classification", m.classification}});
   const Scenario& s = r.scenario;
   json j = {{"tool", "ilc verify"},
             {"scheme", "error-tracking"},
@@ -101,6 +184,9 @@ std::string report_json(const Report& r, const std::string& command_line) {
             {"versions", json::parse(versions_json_text())},
             {"wall_seconds", r.wall_seconds},
             {"claims", claims},
+            {"draws", r.draws},
+            {"monte_carlo", mc},
+            {"monte_carlo_seeds", "draw d uses seed + d, d = 0..draws-1; draw 0 is reported in full"},
             {"scenario", json::parse(scenario_json_text(s))}};
   return j.dump(2) + "\n";
 }

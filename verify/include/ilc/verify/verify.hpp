@@ -12,12 +12,28 @@ namespace ilc::verify {
 
 struct Options {
   int property_points = 2000;  // random states for Properties 1 and 2
+  int draws = 1;               // Monte Carlo draws: seeds seed, seed + 1, ..., seed + draws - 1
+  int threads = 0;             // 0: all cores; the results do not depend on it
+};
+
+// Over the draws, for one claim.
+struct MonteCarloClaim {
+  std::string id;
+  int holds = 0;            // draws in which it holds
+  double worst_margin = 0;  // and the seed of that draw
+  std::uint64_t worst_seed = 0;
+  double median_margin = 0;
+  // The worst draw's violation rerun with refined numerics (empty when it holds).
+  std::string classification;
+  double refined_margin = std::numeric_limits<double>::quiet_NaN();
 };
 
 struct Report {
   Scenario scenario;
-  std::vector<Claim> claims;
-  bool all_hold = true;
+  std::vector<Claim> claims;  // in full for the scenario's own seed (draw 0)
+  int draws = 1;
+  std::vector<MonteCarloClaim> monte_carlo;  // when draws > 1
+  bool all_hold = true;       // in every draw
   double wall_seconds = 0.0;
 };
 
