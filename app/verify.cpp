@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "ilc/io/atomic_file.hpp"
+#include "ilc/io/plots.hpp"
 #include "ilc/sim/scenario_yaml.hpp"
 #include "ilc/verify/verify.hpp"
 
@@ -44,6 +45,11 @@ int verify(const VerifyOptions& o) {
     StagedDirectory staged(out, "report.json");
     write_file_atomic((std::filesystem::path(staged.path()) / "report.json").string(),
                       ilc::verify::report_json(rep, o.command_line));
+    if (gnuplot_available())
+      write_file_atomic((std::filesystem::path(staged.path()) / "report.html").string(),
+                        ilc::verify::report_html(rep, o.command_line, o.scenario, staged.path()));
+    else
+      std::cerr << "ilc verify: gnuplot not found: report.html not written (apt-get install gnuplot-nox)\n";
     staged.commit();
   } catch (const SolverError& e) {
     std::cerr << "ilc verify: could not complete: simulation failed: " << e.what() << "\n";

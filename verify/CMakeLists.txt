@@ -1,5 +1,5 @@
 # ilc verify: Theorem 1's claims checked numerically on simulated runs. Depends on lib only.
-add_library(ilc_verify src/claims.cpp src/properties.cpp src/verify.cpp)
+add_library(ilc_verify src/claims.cpp src/properties.cpp src/verify.cpp src/report_html.cpp)
 add_library(ilc::verify ALIAS ilc_verify)
 target_include_directories(ilc_verify PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
 find_package(Threads REQUIRED)

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <boost/test/unit_test.hpp>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -166,6 +167,16 @@ BOOST_AUTO_TEST_CASE(command_exit_codes_and_report) {
                          "lyapunov_decrease", "lyapunov_27", "lyapunov_28", "lyapunov_L0_bounded", "bounded"})
     BOOST_TEST(report.find(std::string("\"id\": \"") + id + "\"") != std::string::npos, id);
   BOOST_TEST((code == 1) == (report.find("\"status\": \"violated\"") != std::string::npos));
+  std::ifstream page(d / "v/report.html");
+  std::stringstream ps;
+  ps << page.rdbuf();
+  const std::string html = ps.str();  // self-contained: inline SVG plots, no external resource
+  BOOST_TEST(html.find("<table>") != std::string::npos);
+  BOOST_TEST(std::count(html.begin(), html.end(), '<') > 100);
+  BOOST_TEST(html.find("<svg") != std::string::npos);
+  BOOST_TEST(html.find("src=") == std::string::npos);
+  for (size_t at = html.find("href="); at != std::string::npos; at = html.find("href=", at + 1))
+    BOOST_TEST(html[at + 6] == '#', "a link out of the page: " << html.substr(at, 40));  // in-page only
   out.clear();
   BOOST_TEST(run_ilc("verify --iterations 0", out) == 2);
   fs::remove_all(d);

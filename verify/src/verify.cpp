@@ -71,6 +71,13 @@ Report run(const Scenario& scenario, const Options& o) {
   for (const auto& r : base.records)
     if (r.signals) along.push_back(r.signals.get());
   rep.claims = check_properties(*make_arm(s.arm), s.seed, o.property_points, along);
+  const int N = s.time.num_intervals();
+  for (int i = 0; i <= N; ++i) rep.grid.push_back(s.time.T * i / N);
+  const int K = s.iterations;
+  for (int k : {0, 1, 2, K / 4, K / 2, K - 1})
+    if (k < K && (rep.lyapunov_curves.empty() || rep.lyapunov_curves.back().first < k))
+      rep.lyapunov_curves.emplace_back(k, lyapunov_functional(s, base.records[static_cast<size_t>(k)]));
+  rep.last_signals = base.records.back().signals;
   for (Claim& c : check_run(s, base)) rep.claims.push_back(c);
   classify_violations(s, rep.claims);
 
@@ -165,8 +172,6 @@ std::string report_json(const Report& r, const std::string& command_line) {
     mc.push_back({{"id", m.id},
                   {"holds_in_draws", m.holds},
                   {"draws", r.draws},
-            {"monte_carlo", mc},
-            {"monte_carlo_seeds", "draw d uses seed + d, d = 0..draws-1; draw 0 is reported in full"},
                   {"worst_margin", num(m.worst_margin)},
                   {"worst_seed", m.worst_seed},
                   {"median_margin", num(m.median_margin)},

@@ -344,4 +344,33 @@ std::vector<std::string> write_plots(const std::string& dir, const Scenario& s,
   return written;
 }
 
+std::string gnuplot_svg(const std::string& title, const std::string& body,
+                        const std::vector<std::pair<std::string, std::string>>& data, int width,
+                        int height, const std::string& scratch_dir) {
+  TempFiles tmp;
+  std::string script_body = body;
+  for (const auto& [name, content] : data) {
+    const std::string path = tmp.add(temporary_path_for((fs::path(scratch_dir) / (name + ".dat")).string()));
+    std::ofstream(path) << content;
+    for (size_t at; (at = script_body.find("@" + name + "@")) != std::string::npos;)
+      script_body.replace(at, name.size() + 2, gp_quote(path));
+  }
+  const std::string base = (fs::path(scratch_dir) / "plot").string();
+  const std::string script = tmp.add(temporary_path_for(base + ".gp"));
+  const std::string svg = tmp.add(temporary_path_for(base + ".svg"));
+  const std::string log = tmp.add(temporary_path_for(base + ".log"));
+  {
+    std::ofstream f(script);
+    f << "set encoding utf8\nset terminal svg size " << width << ',' << height
+      << " noenhanced font 'Sans,12' linewidth 1.5 background rgb 'white'\nset output " << gp_quote(svg) << "\n"
+      << script_body << "\nunset multiplot\nset output\n";
+  }
+  const int status = std::system(("gnuplot " + shell_quote(script) + " >" + shell_quote(log) + " 2>&1").c_str());
+  std::string out = read_all(svg);
+  if (!exited_ok(status) || out.empty())
+    throw std::runtime_error("plot " + title + ": gnuplot failed:\n" + read_all(log));
+  const size_t start = out.find("<svg");  // drop the XML prologue: the SVG goes inline
+  return start == std::string::npos ? out : out.substr(start);
+}
+
 }  // namespace ilc

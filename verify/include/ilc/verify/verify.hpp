@@ -2,6 +2,7 @@
 // rerun any violated claim with refined numerics to tell a real violation from an artefact.
 #pragma once
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -35,11 +36,21 @@ struct Report {
   std::vector<MonteCarloClaim> monte_carlo;  // when draws > 1
   bool all_hold = true;       // in every draw
   double wall_seconds = 0.0;
+  // For the page: L_k(t) of draw 0 for a few k on the grid, and draw 0's last signals.
+  std::vector<double> grid;
+  std::vector<std::pair<int, Vec>> lyapunov_curves;
+  std::shared_ptr<const SignalTable> last_signals;
 };
 
 Report run(const Scenario& s, const Options& o);
 
 // report.json: every claim, status, margins, worst cases, seed, tolerances, versions.
 std::string report_json(const Report& r, const std::string& command_line);
+
+// report.html: one self-contained page (inline SVG plots made with gnuplot in scratch_dir):
+// the claims table, the Monte Carlo table, margins against iteration, L_k(t) for several k, the
+// worst case's signals and the commands that replay it.
+std::string report_html(const Report& r, const std::string& command_line,
+                        const std::string& scenario_arg, const std::string& scratch_dir);
 
 }  // namespace ilc::verify
