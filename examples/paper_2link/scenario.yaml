@@ -45,6 +45,9 @@ controller:               # (17)-(19) and (53)-(55)
   dbar: 5                 # projection bound of (19)
   theta_in_control: saturated   # (17) with theta_k = sat(thetahat_k), as the proof uses; or unsaturated
   rectify_regressor: sliding    # (53) with v = q_r' - alpha (q - q_r), the analogue of (11); or as-printed
+  # Ablations for stress studies (the paper's design is the default):
+  desired_error: from-initial-error  # (5)-(6); zero: q~* = 0, so characteristic (a) fails
+  projection: on                     # (18)-(19) store sat(.) of the estimates; off: store them raw
 
 time:
   T: 4                    # s

@@ -14,6 +14,7 @@
 #include "ilc/model/planar_2link.hpp"
 #include "ilc/sim/scenario_yaml.hpp"
 #include "ilc/verify/claims.hpp"
+#include "ilc/verify/verify.hpp"
 
 using namespace ilc;
 using ilc::verify::Claim;
@@ -144,12 +145,40 @@ BOOST_AUTO_TEST_CASE(bounds_report_the_last_iteration_and_where_they_start_holdi
   BOOST_TEST(find(claims, "bound_q").worst_at.find("joint 2") != std::string::npos);
 }
 
-BOOST_AUTO_TEST_CASE(desired_error_defect_is_found) {
+BOOST_AUTO_TEST_CASE(nonzero_V0_is_found) {
   Synthetic a(2);
   a.run.records[1].lyapunov(0, 0) = 1e-6;  // V_1(0) != 0, as when q~* does not start at q~(0)
   const auto claims = verify::check_run(a.s, a.run);
-  BOOST_TEST(!find(claims, "desired_error").holds);
-  BOOST_TEST(find(claims, "desired_error").worst_at.find("V_k(0)") != std::string::npos);
+  BOOST_TEST(!find(claims, "V0_zero").holds);
+  BOOST_TEST(find(claims, "V0_zero").worst_at.find("k = 1") != std::string::npos);
+  BOOST_TEST(find(claims, "desired_error").holds);
+}
+
+// Planted defects in the simulated scheme itself, against the paper's own configuration.
+BOOST_AUTO_TEST_CASE(planted_scheme_defects_break_their_claims) {
+  verify::Options o;
+  o.property_points = 10;
+  Scenario paper = paper_scenario();
+  paper.iterations = 6;
+  const auto good = verify::run(paper, o);
+  BOOST_TEST(find(good.claims, "V0_zero").holds);
+  BOOST_TEST(find(good.claims, "lyapunov_decrease").holds);
+  BOOST_TEST(find(good.claims, "lyapunov_27").holds);
+
+  Scenario no_a = paper;  // q~* = 0: characteristic (a) fails
+  no_a.controller.desired_error_from_initial_error = false;
+  const auto a = verify::run(no_a, o);
+  BOOST_TEST(!find(a.claims, "V0_zero").holds);
+  BOOST_TEST(!find(a.claims, "lyapunov_27").holds);
+  BOOST_TEST_MESSAGE("without (a): decrease " << find(a.claims, "lyapunov_decrease").margin << " at "
+                                               << find(a.claims, "lyapunov_decrease").worst_at);
+
+  Scenario no_projection = paper;  // no projection, and a bound thetabar below |theta_1| = 1
+  no_projection.controller.project_stored_estimates = false;
+  no_projection.controller.gains.thetabar = 0.5;
+  const auto p = verify::run(no_projection, o);
+  BOOST_TEST(!find(p.claims, "lyapunov_decrease").holds);
+  BOOST_TEST(find(p.claims, "lyapunov_decrease").classification == "real");
 }
 
 BOOST_AUTO_TEST_CASE(command_exit_codes_and_report) {
@@ -163,7 +192,7 @@ BOOST_AUTO_TEST_CASE(command_exit_codes_and_report) {
   std::stringstream ss;
   ss << in.rdbuf();
   const std::string report = ss.str();
-  for (const char* id : {"property1", "property2", "desired_error", "bound_q", "bound_dq", "bound_s",
+  for (const char* id : {"property1", "property2", "desired_error", "V0_zero", "bound_q", "bound_dq", "bound_s",
                          "lyapunov_decrease", "lyapunov_27", "lyapunov_28", "lyapunov_L0_bounded", "bounded"})
     BOOST_TEST(report.find(std::string("\"id\": \"") + id + "\"") != std::string::npos, id);
   BOOST_TEST((code == 1) == (report.find("\"status\": \"violated\"") != std::string::npos));

@@ -119,7 +119,7 @@ std::vector<Claim> check_run(const Scenario& s, const RunResult& run) {
   {
     Claim c;
     c.id = "desired_error";
-    c.statement = "Characteristics (a)-(c) of the desired error trajectories, and V_k(0) = 0";
+    c.statement = "Characteristics (a)-(c) of the desired error trajectories";
     c.unit = "relative defect below tolerance 1e-12";
     c.scale = 1e-12;
     double worst = 0.0;
@@ -147,12 +147,30 @@ std::vector<Claim> check_run(const Scenario& s, const RunResult& run) {
       d.eval(tl, qs2, dqs2, ddqs2);
       note(std::max({qs2.cwiseAbs().maxCoeff(), dqs2.cwiseAbs().maxCoeff(),
                      1e-7 * ddqs2.cwiseAbs().maxCoeff()}), "(c) left limit at t_h", tl);
-      note(std::abs(r.lyapunov(0, 0)) * 1e12, "V_k(0)", 0.0);  // V_k(0) must vanish
     }
     c.margin = c.scale - worst;
     c.holds = c.margin >= 0;
-    c.note = "q~* rebuilt by (5)-(6) from each iteration's q~(0), dq~(0); V_k(0) from the run";
+    c.note = "q~* rebuilt by (5)-(6) from each iteration's q~(0), dq~(0)";
     out.push_back(c);
+
+    // V_k(0) = 0 in the run: s_k(0) = 0 by (a), so s_phi_k(0) = 0 exactly; 1e-20 J allows rounding.
+    Claim v;
+    v.id = "V0_zero";
+    v.statement = "V_k(0) = 0 for every k (from characteristic (a); used by (27))";
+    v.unit = "J";
+    v.scale = 1e-20;
+    double worst_v = 0.0;
+    for (const auto& r : run.records) {
+      v.per_iteration.push_back(v.scale - r.lyapunov(0, 0));
+      if (r.lyapunov(0, 0) >= worst_v) {
+        worst_v = r.lyapunov(0, 0);
+        v.worst_at = at(r.k, 0.0) + ": V_k(0) = " + std::to_string(worst_v) + " J";
+      }
+    }
+    finish_per_iteration(v);
+    v.margin = v.scale - worst_v;  // every iteration must have it, not only the last
+    v.holds = v.margin >= 0;
+    out.push_back(v);
   }
 
   // Claim 3: (36) and (35), per iteration.

@@ -59,7 +59,10 @@ void ClosedLoop::evaluate(double t, const double* x) {
   if (!cached_ || t != p.t) {
     eval_reference(*in_.reference, t, p.qd, p.dqd, p.ddqd);
     if (scheme_ == Scheme::kErrorTracking) {
-      desired_.eval(t, qs_, dqs_, ddqs_);  // q~*, dq~*, ddq~*
+      if (opt_.desired_error_from_initial_error)
+        desired_.eval(t, qs_, dqs_, ddqs_);  // q~*, dq~*, ddq~*
+      else
+        qs_.setZero(), dqs_.setZero(), ddqs_.setZero();  // ablation: no characteristic (a)
       p.qr = p.qd + qs_;
       p.dqr = p.dqd + dqs_;
       p.ddqr = p.ddqd + ddqs_;

@@ -82,7 +82,11 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
                           " in iteration " + std::to_string(k));
     loop_.evaluate(t, x);
     const ClosedLoopPoint& p = loop_.point();
-    next_.set(i, p.theta, p.dhat);
+    // The next iteration reads sat(thetahat_k), sat(d*_k) ((18)-(19)); the ablation stores them raw.
+    if (s_.controller.project_stored_estimates)
+      next_.set(i, p.theta, p.dhat);
+    else
+      next_.set(i, p.thetahat, p.dstar);
     rec.J = std::max(rec.J, p.s_phi.norm());
     rec.max_abs_s = rec.max_abs_s.cwiseMax(p.s.cwiseAbs());
     rec.max_abs_tau = rec.max_abs_tau.cwiseMax(p.tau.cwiseAbs());

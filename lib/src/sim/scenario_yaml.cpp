@@ -206,7 +206,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
 
     const Field c = top.at("controller");
     c.map_with({"mu", "gamma1", "gamma2", "alpha", "phi", "nu", "thetabar", "dbar",
-                "theta_in_control", "rectify_regressor"});
+                "theta_in_control", "rectify_regressor", "desired_error", "projection"});
     Gains& g = s.controller.gains;
     g.mu = c.at("mu").num();
     g.gamma1 = c.at("gamma1").num();
@@ -222,6 +222,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     if (c.has("rectify_regressor"))
       s.controller.rectify_regressor_as_printed =
           c.at("rectify_regressor").choice({"sliding", "as-printed"}) == "as-printed";
+
+    if (c.has("desired_error"))
+      s.controller.desired_error_from_initial_error =
+          c.at("desired_error").choice({"from-initial-error", "zero"}) == "from-initial-error";
+    if (c.has("projection"))
+      s.controller.project_stored_estimates = c.at("projection").choice({"on", "off"}) == "on";
 
     const Field t = top.at("time");
     t.map_with({"T", "t_h", "grid_step"});

@@ -32,6 +32,13 @@ struct SchemeOptions {
   // (53) prints W(q, q', q_r', q_r'') ("as-printed"); "sliding" uses v = q_r' - alpha (q - q_r),
   // v' = q_r'' - alpha (q' - q_r'), the analogue of (11) that the Lyapunov argument needs.
   bool rectify_regressor_as_printed = false;
+  // Ablations, to stress the scheme (and to prove the verifier can fail): both default to the
+  // paper's design.
+  // false: q~* = 0 from t = 0, so characteristic (a) fails and V_k(0) != 0 (Remark 2).
+  bool desired_error_from_initial_error = true;
+  // false: (18)-(19) without the projection of the previous estimate: the stored signals are
+  // thetahat_k and d*_k themselves, not sat(.) of them; the control still uses sat(.).
+  bool project_stored_estimates = true;
 };
 
 // What iteration k is given: its reference, initial state and disturbance draws.
