@@ -18,6 +18,7 @@ find_package(CLI11 REQUIRED)
 include(CTest)
 
 add_subdirectory(lib)
+add_subdirectory(opt)
 add_subdirectory(verify)
 add_subdirectory(app)
 add_subdirectory(bench)

@@ -64,6 +64,15 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   v->add_option("--threads", ver.threads, "Threads for the draws (default: all cores); results do not depend on it")
       ->check(CLI::Range(0, 256));
+  v->add_flag("--falsify", ver.falsify,
+              "Search (NLopt) every iteration's draws within their ranges for the case that minimises the\n"
+              "margin of --claim; write it as worst_case.yaml, which `ilc verify worst_case.yaml` replays");
+  v->add_option("--claim", ver.claim, "Claim the falsifier targets")->capture_default_str();
+  v->add_option("--budget", ver.budget, "Simulations the falsifier may use")
+      ->check(CLI::Range(1, 1000000))
+      ->capture_default_str();
+  v->add_option("--algorithm", ver.algorithm, "NLopt algorithm of the falsifier (e.g. LN_SBPLX, GN_ISRES, LN_COBYLA)")
+      ->capture_default_str();
   v->add_option("--out", ver.out, "Output folder (default: results/<scenario name>_verify)");
 
   try {

@@ -35,6 +35,8 @@ int simulate(const SimulateOptions& o) {
     if (!o.store.empty()) s.store = o.store;  // checked against the iterations by validate()
     if (o.seed && !o.replay.empty())
       throw InputError("--seed and --replay: give one; a replayed run takes its numbers from the file");
+    if (o.seed && !s.draws.empty())
+      throw InputError("--seed: the scenario gives its random numbers explicitly (run.draws)");
     if (o.seed) s.seed = static_cast<std::uint64_t>(*o.seed);
     validate(s);
     if (o.scheme == "both") schemes = {Scheme::kErrorTracking, Scheme::kInitialRectifying};
@@ -42,8 +44,8 @@ int simulate(const SimulateOptions& o) {
     else if (o.scheme == "initial-rectifying") schemes = {Scheme::kInitialRectifying};
     else throw InputError("--scheme " + o.scheme + ": must be error-tracking, initial-rectifying or both");
     if (o.replay.empty()) {
-      draws = draw_uniform(s.dof(), s.iterations, s.seed);
-      info.draws_source = "seed " + std::to_string(s.seed);
+      draws = scenario_draws(s);
+      info.draws_source = s.draws.empty() ? "seed " + std::to_string(s.seed) : "the scenario's run.draws";
     } else {
       draws = read_draws_csv(o.replay, s.dof(), s.iterations);
       info.draws_source = "replay " + o.replay;

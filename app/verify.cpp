@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <sstream>
 
 #include "ilc/io/atomic_file.hpp"
 #include "ilc/io/plots.hpp"
@@ -17,6 +18,8 @@ int verify(const VerifyOptions& o) {
   try {
     s = o.scenario.empty() ? paper_scenario() : load_scenario_file(o.scenario);
     if (o.iterations) s.iterations = *o.iterations;
+    if (o.seed && !s.draws.empty())
+      throw InputError("--seed: the scenario gives its random numbers explicitly (run.draws)");
     if (o.seed) s.seed = static_cast<std::uint64_t>(*o.seed);
     s.store.clear();
     validate(s);
@@ -42,7 +45,27 @@ int verify(const VerifyOptions& o) {
     opt.draws = o.draws;
     opt.threads = o.threads;
     rep = ilc::verify::run(s, opt);
+    if (o.falsify) {
+      ilc::verify::FalsifyOptions fo;
+      fo.claim = o.claim;
+      fo.budget = o.budget;
+      fo.algorithm = o.algorithm;
+      fo.seed = s.seed;
+      std::fprintf(stderr, "ilc verify: falsifying %s with %s, %d simulations...\n", fo.claim.c_str(),
+                   fo.algorithm.c_str(), fo.budget);
+      rep.falsified = ilc::verify::falsify(s, fo);
+      if (rep.falsified->worst_margin < 0) rep.all_hold = false;
+    }
     StagedDirectory staged(out, "report.json");
+    if (rep.falsified) {
+      const auto& f = *rep.falsified;
+      std::ostringstream head;
+      head << "Worst case found by ilc verify --falsify for the claim " << f.claim << " (" << f.algorithm
+           << ", " << f.simulations << " simulations):\nrelative margin " << f.worst_margin
+           << " (at the seed's own draws: " << f.start_margin << "). Replay: ilc verify worst_case.yaml";
+      write_file_atomic((std::filesystem::path(staged.path()) / "worst_case.yaml").string(),
+                        scenario_to_yaml(f.worst, head.str()));
+    }
     write_file_atomic((std::filesystem::path(staged.path()) / "report.json").string(),
                       ilc::verify::report_json(rep, o.command_line));
     if (gnuplot_available())
@@ -51,6 +74,9 @@ int verify(const VerifyOptions& o) {
     else
       std::cerr << "ilc verify: gnuplot not found: report.html not written (apt-get install gnuplot-nox)\n";
     staged.commit();
+  } catch (const InputError& e) {  // e.g. --claim or --algorithm, checked when the search starts
+    std::cerr << "ilc verify: " << e.what() << "\n";
+    return 2;
   } catch (const SolverError& e) {
     std::cerr << "ilc verify: could not complete: simulation failed: " << e.what() << "\n";
     return 3;
@@ -74,6 +100,15 @@ int verify(const VerifyOptions& o) {
       std::printf("%-22s %4d/%-3d %13.4e %12llu %13.4e  %s\n", m.id.c_str(), m.holds, rep.draws,
                   m.worst_margin, static_cast<unsigned long long>(m.worst_seed), m.median_margin,
                   m.classification.c_str());
+  }
+  if (rep.falsified) {
+    const auto& f = *rep.falsified;
+    std::printf("\nfalsify %s (%s): %d simulations, %s; relative margin %.4g at the seed's draws, worst %.4g%s\n",
+                f.claim.c_str(), f.algorithm.c_str(), f.simulations, f.stop_reason.c_str(), f.start_margin,
+                f.worst_margin,
+                f.first_violation > 0 ? (", first violation after " + std::to_string(f.first_violation) +
+                                         " simulations").c_str()
+                                      : ", no violation found");
   }
   std::printf("%s; report in %s\n", rep.all_hold ? "every claim holds" : "some claims are violated",
               std::filesystem::absolute(std::filesystem::path(out) / "report.json").string().c_str());

@@ -14,6 +14,10 @@ struct VerifyOptions {
   int property_points = 2000;
   int draws = 1;
   int threads = 0;
+  bool falsify = false;
+  std::string claim = "lyapunov_decrease";
+  int budget = 200;
+  std::string algorithm = "LN_SBPLX";
   std::string command_line;
 };
 

@@ -8,7 +8,7 @@ job="${1:-demo}"
 case "$job" in demo | test) ;; *) echo "usage: $0 demo|test" >&2; exit 2 ;; esac
 
 packages=(g++ make cmake ninja-build libeigen3-dev libsundials-dev libyaml-cpp-dev libcli11-dev
-          nlohmann-json3-dev libboost-test-dev gnuplot-nox)
+          nlohmann-json3-dev libboost-test-dev libnlopt-cxx-dev gnuplot-nox)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

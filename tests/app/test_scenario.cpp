@@ -184,3 +184,36 @@ BOOST_AUTO_TEST_CASE(schedules_same_and_cycle) {
   r.eval(2.0, q, dq, ddq);
   BOOST_TEST(q == 0.3 + 0.2 * std::sin(1.5 * 2.0 + 0.1));
 }
+
+BOOST_AUTO_TEST_CASE(yaml_writer_round_trip_is_exact) {
+  Scenario s = paper_scenario();
+  s.controller.gains.alpha = 0.1 + 0.2;  // a double with no short decimal form
+  s.draws = draw_uniform(s.dof(), s.iterations, 99).r;
+  s.store = {3, 7};
+  const Scenario back = parse_scenario(scenario_to_yaml(s, "written by a test"), "round.yaml");
+  BOOST_TEST(back.controller.gains.alpha == s.controller.gains.alpha);
+  BOOST_TEST(back.store == s.store);
+  BOOST_REQUIRE_EQUAL(back.draws.size(), s.draws.size());
+  for (size_t k = 0; k < s.draws.size(); ++k) BOOST_TEST((back.draws[k] == s.draws[k]));
+  // Everything else: written again, the text is the same.
+  BOOST_TEST(scenario_to_yaml(back) == scenario_to_yaml(s));
+  BOOST_TEST(scenario_to_yaml(paper_scenario()).find("draws") == std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(explicit_draws_are_validated_and_used) {
+  Scenario s = paper_scenario();
+  s.iterations = 2;
+  s.store = {1};
+  s.draws = {Vec::Constant(6, 0.5), Vec::Constant(6, 0.25)};
+  BOOST_CHECK_NO_THROW(validate(s));
+  const Draws d = scenario_draws(s);
+  BOOST_TEST((d.r[1] == s.draws[1]));
+  s.draws[1][4] = 1.5;
+  BOOST_CHECK_EXCEPTION(validate(s), InputError, [](const InputError& e) {
+    return std::string(e.what()).find("run.draws[1][4] = 1.5: must be in [0, 1]") != std::string::npos;
+  });
+  s.draws.pop_back();
+  BOOST_CHECK_EXCEPTION(validate(s), InputError, [](const InputError& e) {
+    return std::string(e.what()).find("run.draws") != std::string::npos;
+  });
+}

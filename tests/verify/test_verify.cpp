@@ -232,3 +232,39 @@ BOOST_AUTO_TEST_CASE(monte_carlo_results_do_not_depend_on_the_thread_count) {
   BOOST_TEST((one == two));
   fs::remove_all(d);
 }
+
+BOOST_AUTO_TEST_CASE(falsifier_worst_case_replays_exactly) {
+  Scenario s = paper_scenario();
+  s.iterations = 3;
+  verify::FalsifyOptions fo;
+  fo.budget = 8;
+  const verify::FalsifyResult f = verify::falsify(s, fo);
+  BOOST_TEST(f.simulations == 8);
+  BOOST_TEST(f.worst_margin <= f.start_margin);  // the search keeps its best, the seed's is the first
+  BOOST_REQUIRE_EQUAL(f.worst.draws.size(), 3u);
+  // Written as YAML and read back, the worst case gives the same margin, bit for bit.
+  const Scenario back = parse_scenario(scenario_to_yaml(f.worst), "worst_case.yaml");
+  verify::Options o;
+  o.property_points = 10;
+  const verify::Report r = verify::run(back, o);
+  const Claim& c = find(r.claims, "lyapunov_decrease");
+  BOOST_TEST(c.margin / c.scale == f.worst_margin);
+}
+
+BOOST_AUTO_TEST_CASE(falsify_command_writes_the_worst_case_and_refuses_bad_names) {
+  namespace fs = std::filesystem;
+  const fs::path d = fs::temp_directory_path() / ("ilc_falsify_" + std::to_string(getpid()));
+  fs::remove_all(d);
+  std::string out;
+  const int code = run_ilc("verify --iterations 2 --property-points 20 --falsify --budget 5 --out " +
+                               (d / "f").string(), out);
+  BOOST_TEST((code == 0 || code == 1), out);
+  BOOST_TEST(fs::exists(d / "f/worst_case.yaml"));
+  out.clear();
+  BOOST_TEST(run_ilc("verify --iterations 2 --property-points 20 --falsify --claim nonsense --out " +
+                         (d / "g").string(), out) == 2, out);
+  out.clear();
+  BOOST_TEST(run_ilc("verify --iterations 2 --property-points 20 --falsify --algorithm XX_NOPE --out " +
+                         (d / "h").string(), out) == 2, out);
+  fs::remove_all(d);
+}

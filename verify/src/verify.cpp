@@ -10,7 +10,9 @@
 #include <sstream>
 
 #include "ilc/io/results.hpp"
+#include "ilc/opt/search.hpp"
 #include "ilc/sim/draws.hpp"
+#include "ilc/sim/scenario_yaml.hpp"
 
 namespace ilc::verify {
 namespace {
@@ -19,7 +21,7 @@ RunResult simulate(const Scenario& s) {
   RunOptions opt;
   opt.quadratures = true;
   opt.keep_lyapunov = true;
-  return run_scheme(s, Scheme::kErrorTracking, draw_uniform(s.dof(), s.iterations, s.seed), {}, opt);
+  return run_scheme(s, Scheme::kErrorTracking, scenario_draws(s), {}, opt);
 }
 
 // A violation is real only if it survives refined numerics (rtol/10, atol/10, grid/2).
@@ -96,6 +98,7 @@ Report run(const Scenario& scenario, const Options& o) {
         try {
           Scenario sd = s;
           sd.seed = s.seed + static_cast<std::uint64_t>(d);
+          sd.draws.clear();  // explicit run.draws are draw 0's; the others come from their seeds
           sd.store = {sd.iterations - 1};
           per_draw[static_cast<size_t>(d)] = check_run(sd, simulate(sd));
         } catch (...) {
@@ -132,6 +135,7 @@ Report run(const Scenario& scenario, const Options& o) {
       if (m.worst_margin >= 0) continue;
       Scenario sd = s;
       sd.seed = m.worst_seed;
+      if (m.worst_seed != s.seed) sd.draws.clear();
       sd.store = {sd.iterations - 1};
       Scenario fine = refined(sd);
       for (const Claim& a : check_run(fine, simulate(fine)))
@@ -145,6 +149,53 @@ Report run(const Scenario& scenario, const Options& o) {
   for (const MonteCarloClaim& m : rep.monte_carlo) rep.all_hold = rep.all_hold && m.holds == o.draws;
   rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rep;
+}
+
+FalsifyResult falsify(const Scenario& scenario, const FalsifyOptions& o) {
+  Scenario s = scenario;
+  s.store = {s.iterations - 1};
+  validate(s);
+  const std::vector<Claim> probe = check_run(s, simulate(s));
+  if (std::none_of(probe.begin(), probe.end(), [&](const Claim& c) { return c.id == o.claim; }))
+    throw InputError("--claim " + o.claim + ": not a claim the falsifier can target (e.g. "
+                     "lyapunov_decrease, lyapunov_27, bound_q, bound_s)");
+  const int K = s.iterations, m = 3 * s.dof();
+  const Draws start = scenario_draws(s);
+  Vec x0(K * m);
+  for (int k = 0; k < K; ++k) x0.segment(k * m, m) = start.r[static_cast<size_t>(k)];
+  FalsifyResult res;
+  res.claim = o.claim;
+  res.algorithm = o.algorithm;
+  auto with = [&](const Vec& x) {
+    Scenario c = s;
+    c.draws.resize(static_cast<size_t>(K));
+    for (int k = 0; k < K; ++k) c.draws[static_cast<size_t>(k)] = x.segment(k * m, m);
+    return c;
+  };
+  auto objective = [&](const Vec& x) {
+    double rel = HUGE_VAL;
+    try {
+      for (const Claim& c : check_run(with(x), simulate(with(x))))
+        if (c.id == o.claim) rel = c.margin / c.scale;
+    } catch (const SolverError&) {
+      // A candidate the solver cannot simulate is no counterexample: worst value, search goes on.
+    }
+    ++res.simulations;
+    if (res.simulations == 1) res.start_margin = rel;
+    if (rel < 0 && res.first_violation < 0) res.first_violation = res.simulations;
+    return rel;
+  };
+  opt::SearchOptions so;
+  so.algorithm = o.algorithm;
+  so.max_evaluations = o.budget;
+  so.seed = o.seed;
+  const opt::SearchResult r =
+      opt::minimize(objective, Vec::Zero(K * m), Vec::Ones(K * m), x0, so);
+  res.worst_margin = r.f;
+  res.stop_reason = r.stop_reason;
+  res.worst = with(r.x);
+  res.worst.store.clear();
+  return res;
 }
 
 std::string report_json(const Report& r, const std::string& command_line) {
@@ -193,6 +244,19 @@ std::string report_json(const Report& r, const std::string& command_line) {
             {"monte_carlo", mc},
             {"monte_carlo_seeds", "draw d uses seed + d, d = 0..draws-1; draw 0 is reported in full"},
             {"scenario", json::parse(scenario_json_text(s))}};
+  if (r.falsified) {
+    const FalsifyResult& f = *r.falsified;
+    j["falsify"] = {{"claim", f.claim},
+                    {"algorithm", f.algorithm},
+                    {"searched", "every iteration's draws r_1..r_3n in [0, 1] (initial state of (45), "
+                                 "disturbance scales); not the disturbance's shape"},
+                    {"simulations", f.simulations},
+                    {"stop_reason", f.stop_reason},
+                    {"relative_margin_at_seed", num(f.start_margin)},
+                    {"worst_relative_margin", num(f.worst_margin)},
+                    {"simulations_to_first_violation", f.first_violation},
+                    {"worst_case", "worst_case.yaml (replay: ilc verify worst_case.yaml)"}};
+  }
   return j.dump(2) + "\n";
 }
 

@@ -24,10 +24,11 @@ void non_negative(const std::string& field, double v) {
   finite(field, v);
   if (!(v >= 0)) fail(field, v, "must be >= 0");
 }
-void length(const std::string& field, Eigen::Index got, int n) {
+// `what` says what the expected count is, e.g. "one per joint".
+void length(const std::string& field, Eigen::Index got, int n, const std::string& what = "one per joint") {
   if (got != n)
-    throw InputError("scenario: " + field + " has " + std::to_string(got) +
-                     " entries: must have one per joint (" + std::to_string(n) + ")");
+    throw InputError("scenario: " + field + " has " + std::to_string(got) + " entries: must have " +
+                     what + " (" + std::to_string(n) + ")");
 }
 void each_finite(const std::string& field, const Vec& v, int n) {
   length(field, v.size(), n);
@@ -139,6 +140,18 @@ void validate(const Scenario& s) {
   for (int k : s.store)
     if (k < 0 || k >= s.iterations)
       fail("run.store", k, "must name iterations in 0.." + std::to_string(s.iterations - 1));
+  if (!s.draws.empty()) {
+    if (static_cast<int>(s.draws.size()) < s.iterations)
+      fail("run.draws", static_cast<double>(s.draws.size()),
+           "rows: must give at least one row per iteration (" + std::to_string(s.iterations) + ")");
+    for (size_t k = 0; k < s.draws.size(); ++k) {
+      const std::string f = "run.draws[" + std::to_string(k) + "]";
+      length(f, s.draws[k].size(), 3 * n, "3 per joint: disturbance scales, then q(0), q'(0) per joint");
+      for (Eigen::Index i = 0; i < s.draws[k].size(); ++i)
+        if (!(s.draws[k][i] >= 0.0 && s.draws[k][i] <= 1.0))
+          fail(f + "[" + std::to_string(i) + "]", s.draws[k][i], "must be in [0, 1], the range of (45)");
+    }
+  }
   // Stored signals: about (14 n + m + 1) doubles per grid point and stored iteration, per scheme.
   const double bytes = 2.0 * static_cast<double>(stored_iterations(s).size()) * (N + 1) *
                        (14.0 * n + 4) * sizeof(double);

@@ -1,5 +1,7 @@
 #include "ilc/sim/scenario_yaml.hpp"
 
+#include "ilc/sim/draws.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -246,7 +248,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     }
 
     const Field run = top.at("run");
-    run.map_with({"iterations", "seed", "store"});
+    run.map_with({"iterations", "seed", "store", "draws"});
     s.iterations = static_cast<int>(run.at("iterations").integer(1, kMaxIterations));
     s.seed = static_cast<std::uint64_t>(run.at("seed").integer(0, kMaxSeed));
     if (run.has("store")) {
@@ -254,6 +256,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
       s.store.clear();
       for (size_t i = 0; i < st.seq(); ++i)
         s.store.push_back(static_cast<int>(st.at(i).integer(0, s.iterations - 1)));
+    }
+    if (run.has("draws")) {
+      const Field dr = run.at("draws");
+      for (size_t k = 0; k < dr.seq(); ++k) s.draws.push_back(dr.at(k).vec());
     }
     validate(s);
     return s;
@@ -273,5 +279,117 @@ Scenario load_scenario_file(const std::string& path) {
 }
 
 Scenario paper_scenario() { return parse_scenario(paper_scenario_yaml(), "embedded paper scenario"); }
+
+namespace {
+
+YAML::Node seq(const Vec& v) {
+  YAML::Node n(YAML::NodeType::Sequence);
+  for (Eigen::Index i = 0; i < v.size(); ++i) n.push_back(v[i]);
+  n.SetStyle(YAML::EmitterStyle::Flow);
+  return n;
+}
+
+}  // namespace
+
+std::string scenario_to_yaml(const Scenario& s, const std::string& comment) {
+  YAML::Node r;
+  r["name"] = s.name;
+  const auto& a = s.arm.planar_2link;
+  r["arm"]["type"] = s.arm.type;
+  r["arm"]["m1"] = a.m1;
+  r["arm"]["m2"] = a.m2;
+  r["arm"]["r1"] = a.r1;
+  r["arm"]["r2"] = a.r2;
+  r["arm"]["g"] = a.g;
+  const char* schedule[] = {"same", "alternating", "cycle"};
+  r["references"]["schedule"] = schedule[static_cast<int>(s.references.kind)];
+  for (const auto& set : s.references.sets) {
+    YAML::Node js(YAML::NodeType::Sequence);
+    for (const auto& j : set) {
+      YAML::Node x;
+      x.SetStyle(YAML::EmitterStyle::Flow);
+      if (j.kind == JointReference::Kind::kSinusoid) {
+        x["type"] = "sinusoid";
+        x["offset"] = j.offset;
+        x["amplitude"] = j.amplitude;
+        x["omega"] = j.omega;
+        x["phase"] = j.phase;
+        x["function"] = j.use_sin ? "sin" : "cos";
+      } else {
+        x["type"] = "polynomial";
+        x["coefficients"] = seq(Eigen::Map<const Vec>(j.coefficients.data(),
+                                                      static_cast<Eigen::Index>(j.coefficients.size())));
+      }
+      js.push_back(x);
+    }
+    r["references"]["sets"].push_back(js);
+  }
+  const auto& I = s.initial_state;
+  r["initial_state"]["q"]["base"] = seq(I.q_base);
+  r["initial_state"]["q"]["spread"] = seq(I.q_spread);
+  r["initial_state"]["dq"]["base"] = seq(I.dq_base);
+  r["initial_state"]["dq"]["spread"] = seq(I.dq_spread);
+  Vec amp(s.disturbance.joints.size()), om(amp.size()), ph(amp.size());
+  YAML::Node fn(YAML::NodeType::Sequence);
+  fn.SetStyle(YAML::EmitterStyle::Flow);
+  for (size_t j = 0; j < s.disturbance.joints.size(); ++j) {
+    const auto& J = s.disturbance.joints[j];
+    amp[static_cast<Eigen::Index>(j)] = J.amplitude;
+    om[static_cast<Eigen::Index>(j)] = J.omega;
+    ph[static_cast<Eigen::Index>(j)] = J.phase;
+    fn.push_back(J.use_sin ? "sin" : "cos");
+  }
+  r["disturbance"]["amplitude"] = seq(amp);
+  r["disturbance"]["function"] = fn;
+  r["disturbance"]["omega"] = seq(om);
+  r["disturbance"]["phase"] = seq(ph);
+  r["disturbance"]["bound"] = seq(s.disturbance.bound);
+  const Gains& g = s.controller.gains;
+  YAML::Node c = r["controller"];
+  c["mu"] = g.mu;
+  c["gamma1"] = g.gamma1;
+  c["gamma2"] = g.gamma2;
+  c["alpha"] = g.alpha;
+  c["phi"] = g.phi;
+  c["nu"] = g.nu;
+  c["thetabar"] = g.thetabar;
+  c["dbar"] = g.dbar;
+  c["theta_in_control"] = s.controller.saturated_theta_in_control ? "saturated" : "unsaturated";
+  c["rectify_regressor"] = s.controller.rectify_regressor_as_printed ? "as-printed" : "sliding";
+  c["desired_error"] = s.controller.desired_error_from_initial_error ? "from-initial-error" : "zero";
+  c["projection"] = s.controller.project_stored_estimates ? "on" : "off";
+  r["time"]["T"] = s.time.T;
+  r["time"]["t_h"] = s.time.t_h;
+  r["time"]["grid_step"] = s.time.grid_step;
+  r["solver"]["rtol"] = s.solver.rtol;
+  r["solver"]["atol"] = s.solver.atol;
+  r["solver"]["max_step"] = s.solver.max_step;
+  r["solver"]["max_steps"] = s.solver.max_steps;
+  r["solver"]["max_order"] = s.solver.max_order;
+  r["run"]["iterations"] = s.iterations;
+  r["run"]["seed"] = s.seed;
+  if (!s.store.empty()) {
+    YAML::Node st(YAML::NodeType::Sequence);
+    st.SetStyle(YAML::EmitterStyle::Flow);
+    for (int k : s.store) st.push_back(k);
+    r["run"]["store"] = st;
+  }
+  for (const Vec& d : s.draws) r["run"]["draws"].push_back(seq(d));
+  YAML::Emitter out;
+  out.SetDoublePrecision(17);  // every double reads back to the same value
+  out << r;
+  std::string text;
+  std::istringstream lines(comment);
+  for (std::string line; std::getline(lines, line);) text += "# " + line + "\n";
+  return text + out.c_str() + "\n";
+}
+
+Draws scenario_draws(const Scenario& s) {
+  if (s.draws.empty()) return draw_uniform(s.dof(), s.iterations, s.seed);
+  Draws d;
+  d.n = s.dof();
+  d.r.assign(s.draws.begin(), s.draws.begin() + s.iterations);
+  return d;
+}
 
 }  // namespace ilc

@@ -50,6 +50,9 @@ struct Scenario {
   int iterations = 21;             // k = 0 .. iterations - 1
   std::uint64_t seed = 1;
   std::vector<int> store;          // iterations whose full signals are kept; empty: the last two
+  // Explicit random numbers, one row of 3n per iteration (sim/draws.hpp's order), instead of
+  // drawing from the seed: a falsifier's worst case replays exactly. Empty: from the seed.
+  std::vector<Vec> draws;
 
   int dof() const;
 };

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "ilc/sim/draws.hpp"
 #include "ilc/sim/scenario.hpp"
 
 namespace ilc {
@@ -12,6 +13,13 @@ namespace ilc {
 // Parses and validates. `source` names the file in messages.
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source);
 Scenario load_scenario_file(const std::string& path);
+
+// Writes a scenario as YAML that parse_scenario() reads back to the same scenario (every double
+// in 17 digits); `comment` lines go first, as YAML comments.
+std::string scenario_to_yaml(const Scenario& s, const std::string& comment = "");
+
+// The run's random numbers: the scenario's explicit run.draws, else drawn from its seed.
+Draws scenario_draws(const Scenario& s);
 
 // The paper's Section V, the text of examples/paper_2link/scenario.yaml compiled in.
 const std::string& paper_scenario_yaml();

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,25 @@ struct Options {
   int property_points = 2000;  // random states for Properties 1 and 2
   int draws = 1;               // Monte Carlo draws: seeds seed, seed + 1, ..., seed + draws - 1
   int threads = 0;             // 0: all cores; the results do not depend on it
+};
+
+// --falsify: an adversarial search (NLopt) over the scenario's uncertainty, every iteration's
+// draws (initial state of (45), disturbance scales) within their ranges, for the draws that
+// minimise one claim's relative margin. The disturbance's shape is not searched (yet).
+struct FalsifyOptions {
+  std::string claim = "lyapunov_decrease";  // a claim of check_run
+  int budget = 200;                         // simulations
+  std::string algorithm = "LN_SBPLX";
+  std::uint64_t seed = 1;                   // for stochastic algorithms
+};
+
+struct FalsifyResult {
+  std::string claim, algorithm, stop_reason;
+  double start_margin = 0;   // relative margin at the scenario's own draws
+  double worst_margin = 0;   // relative margin of the worst case found
+  int simulations = 0;
+  int first_violation = -1;  // simulations until the first violation; -1: none found
+  Scenario worst;            // the worst case, with explicit run.draws
 };
 
 // Over the draws, for one claim.
@@ -40,9 +60,12 @@ struct Report {
   std::vector<double> grid;
   std::vector<std::pair<int, Vec>> lyapunov_curves;
   std::shared_ptr<const SignalTable> last_signals;
+  std::optional<FalsifyResult> falsified;  // with --falsify
 };
 
 Report run(const Scenario& s, const Options& o);
+
+FalsifyResult falsify(const Scenario& s, const FalsifyOptions& o);
 
 // report.json: every claim, status, margins, worst cases, seed, tolerances, versions.
 std::string report_json(const Report& r, const std::string& command_line);
