@@ -87,7 +87,8 @@ int verify(const VerifyOptions& o) {
 
   std::printf("%-22s %-9s %13s %11s  %s\n", "claim", "status", "margin", "relative", "worst case / classification");
   for (const auto& c : rep.claims) {
-    std::printf("%-22s %-9s %13.4e %10.3g%%  %s%s\n", c.id.c_str(), c.holds ? "holds" : "VIOLATED",
+    std::printf("%-22s %-9s %13.4e %10.3g%%  %s%s\n", c.id.c_str(),
+                c.holds ? "holds" : c.checked ? "VIOLATED" : "unchecked",
                 c.margin, 100 * c.margin / c.scale, c.worst_at.c_str(),
                 c.classification.empty() ? "" : ("; " + c.classification).c_str());
   }

@@ -170,10 +170,14 @@ BOOST_AUTO_TEST_CASE(planted_scheme_defects_break_their_claims) {
   const auto a = verify::run(no_a, o);
   BOOST_TEST(!find(a.claims, "V0_zero").holds);
   BOOST_TEST(!find(a.claims, "lyapunov_27").holds);
+  BOOST_TEST(!find(a.claims, "lyapunov_decrease").holds);
   BOOST_TEST_MESSAGE("without (a): decrease " << find(a.claims, "lyapunov_decrease").margin << " at "
                                                << find(a.claims, "lyapunov_decrease").worst_at);
 
-  Scenario no_projection = paper;  // no projection, and a bound thetabar below |theta_1| = 1
+  // No projection, with a bound thetabar below |theta_1| = 1. (With the projection on, the same
+  // small bound breaks the decrease too, as (24)'s assumption fails: on this scenario the
+  // projection's own effect cannot be isolated; see the README.)
+  Scenario no_projection = paper;
   no_projection.controller.project_stored_estimates = false;
   no_projection.controller.gains.thetabar = 0.5;
   const auto p = verify::run(no_projection, o);
@@ -267,4 +271,31 @@ BOOST_AUTO_TEST_CASE(falsify_command_writes_the_worst_case_and_refuses_bad_names
   BOOST_TEST(run_ilc("verify --iterations 2 --property-points 20 --falsify --algorithm XX_NOPE --out " +
                          (d / "h").string(), out) == 2, out);
   fs::remove_all(d);
+}
+
+BOOST_AUTO_TEST_CASE(a_failed_simulation_is_a_boundedness_violation_not_an_abort) {
+  Scenario s = paper_scenario();
+  s.iterations = 2;
+  s.solver.max_steps = 20;  // cannot reach T: the run fails
+  verify::Options o;
+  o.property_points = 10;
+  const verify::Report r = verify::run(s, o);
+  BOOST_TEST(!r.all_hold);
+  const Claim& b = find(r.claims, "bounded");
+  BOOST_TEST(b.checked);
+  BOOST_TEST(!b.holds);
+  BOOST_TEST(b.note.find("max_steps") != std::string::npos, b.note);
+  BOOST_TEST(!find(r.claims, "lyapunov_decrease").checked);
+}
+
+BOOST_AUTO_TEST_CASE(non_finite_values_are_violations_and_one_iteration_is_not_checked) {
+  Synthetic a(3);
+  a.run.records[2].lyapunov(2, 0) = std::nan("");  // V_2 at one grid point
+  auto claims = verify::check_run(a.s, a.run);
+  BOOST_TEST(!find(claims, "lyapunov_decrease").holds);
+  BOOST_TEST(find(claims, "lyapunov_decrease").checked);
+  Synthetic one(1);
+  claims = verify::check_run(one.s, one.run);
+  BOOST_TEST(!find(claims, "lyapunov_decrease").checked);
+  BOOST_TEST(find(claims, "lyapunov_decrease").note.find("two iterations") != std::string::npos);
 }

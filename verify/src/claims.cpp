@@ -68,33 +68,69 @@ Claim bound_claim(const RunResult& run, int n, double bound, F err, Claim c) {
   return c;
 }
 
-// Claim 4, pointwise in t over k >= 1: margin(k, i) >= 0. t = 0 is left out: there every L_k is
-// 0 by (a) (checked as V_k(0) = 0), so its margin 0 would hide the informative ones.
+// Claim 4, pointwise in t over k >= 1: margin(k, i, scale) >= 0. The worst case is where the
+// relative margin margin/scale is smallest (an absolute ranking would always pick t near 0, where
+// every L_k is small). t = 0 is left out: there every L_k is 0 by (a), checked as V_k(0) = 0.
+// Any non-finite margin makes the claim violated.
 template <class F>
 Claim pointwise_claim(const RunResult& run, const std::vector<double>& grid, F margin, Claim c) {
-  c.margin = std::numeric_limits<double>::infinity();
+  double worst_rel = std::numeric_limits<double>::infinity();
+  bool finite = true;
   c.per_iteration.push_back(std::numeric_limits<double>::quiet_NaN());  // k = 0: no k - 1
   for (size_t k = 1; k < run.records.size(); ++k) {
     double mk = std::numeric_limits<double>::infinity();
     for (size_t i = 1; i < grid.size(); ++i) {
       double scale = 1.0;
       const double m = margin(k, i, scale);
-      mk = std::min(mk, m);
-      if (m < c.margin) {
+      if (!std::isfinite(m) || !std::isfinite(scale)) {
+        finite = false;
+        continue;
+      }
+      mk = std::min(mk, m / scale);
+      if (m / scale < worst_rel) {
+        worst_rel = m / scale;
         c.margin = m;
         c.scale = scale;
         c.worst_at = at(static_cast<int>(k), grid[i]);
       }
     }
-    c.per_iteration.push_back(mk);
+    c.per_iteration.push_back(mk);  // the smallest relative margin of iteration k
   }
-  c.holds = c.margin >= 0;
+  if (run.records.size() < 2) {
+    c.checked = c.holds = false;
+    c.margin = std::numeric_limits<double>::quiet_NaN();
+    c.note = "not checked: needs at least two iterations";
+    return c;
+  }
+  c.holds = finite && c.margin >= 0;
+  if (!finite) c.note = "non-finite values of L: reported as violated";
   for (int k = static_cast<int>(c.per_iteration.size()) - 1; k >= 1 && c.per_iteration[k] >= 0; --k)
     c.first_holding_iteration = k;
   return c;
 }
 
 }  // namespace
+
+std::vector<Claim> failed_run_claims(const std::string& why) {
+  std::vector<Claim> out;
+  for (const char* id : {"desired_error", "V0_zero", "bound_q", "bound_dq", "bound_s", "lyapunov_decrease",
+                         "lyapunov_27", "lyapunov_28", "lyapunov_L0_bounded", "bounded"}) {
+    Claim c;
+    c.id = id;
+    c.statement = id;
+    c.holds = false;
+    c.checked = false;
+    c.margin = std::numeric_limits<double>::quiet_NaN();
+    c.note = "not checked: the simulation failed";
+    out.push_back(c);
+  }
+  Claim& b = out.back();
+  b.statement = "Every signal bounded (q, q', tau, theta_k, dhat_k): finite on every iteration";
+  b.checked = true;
+  b.margin = -1.0;
+  b.note = "the simulation failed (a diverging state or a solver failure): " + why;
+  return out;
+}
 
 Vec lyapunov_functional(const Scenario& s, const IterationRecord& r) {
   const Gains& g = s.controller.gains;
@@ -142,11 +178,13 @@ std::vector<Claim> check_run(const Scenario& s, const RunResult& run) {
           d.eval(t, qs, dqs, ddqs);
           note(std::max(qs.cwiseAbs().maxCoeff(), dqs.cwiseAbs().maxCoeff()), "(b)", t);
         }
-      // (c) continuity (here C2) at t_h: the left limit equals the value 0 on [t_h, T]
-      const double tl = s.time.t_h * (1 - 1e-7);
+      // (c) continuity (here C2) at t_h: at the largest double below t_h the polynomial branch
+      // must already give the value 0 of [t_h, T], for q~*, t_h dq~*/dt and t_h^2 d2q~*/dt2
+      // (scaled so all three are in the units of q~*).
+      const double th = s.time.t_h, tl = std::nextafter(th, 0.0);
       d.eval(tl, qs2, dqs2, ddqs2);
-      note(std::max({qs2.cwiseAbs().maxCoeff(), dqs2.cwiseAbs().maxCoeff(),
-                     1e-7 * ddqs2.cwiseAbs().maxCoeff()}), "(c) left limit at t_h", tl);
+      note(std::max({qs2.cwiseAbs().maxCoeff(), th * dqs2.cwiseAbs().maxCoeff(),
+                     th * th * ddqs2.cwiseAbs().maxCoeff()}), "(c) left limit at t_h", tl);
     }
     c.margin = c.scale - worst;
     c.holds = c.margin >= 0;
@@ -202,19 +240,22 @@ std::vector<Claim> check_run(const Scenario& s, const RunResult& run) {
       lambda_m = std::min(lambda_m, r.lyapunov.col(5).minCoeff());
     }
     const auto V = [&](size_t k, size_t i) { return run.records[k].lyapunov(static_cast<Eigen::Index>(i), 0); };
+    double Lmax = 0;
+    for (const Vec& l : L) Lmax = std::max(Lmax, l.cwiseAbs().maxCoeff());
+    const double floor = 1e-9 * Lmax + 1e-300;  // relative margins never divide by ~0
     const auto Lk = [&](size_t k, size_t i) { return L[k][static_cast<Eigen::Index>(i)]; };
     Claim c;
     c.unit = "units of L (J s)";
     c.id = "lyapunov_decrease";
     c.statement = "(21)-(27) L_k(t) <= L_{k-1}(t) for all t, k >= 1";
     out.push_back(pointwise_claim(run, grid, [&](size_t k, size_t i, double& scale) {
-      scale = std::abs(Lk(k - 1, i)) + 1e-300;
+      scale = std::max(std::abs(Lk(k - 1, i)), floor);
       return Lk(k - 1, i) - Lk(k, i);
     }, c));
     c.id = "lyapunov_27";
     c.statement = "(27) L_k(t) - L_{k-1}(t) <= -V_{k-1}(t) for all t, k >= 1";
     out.push_back(pointwise_claim(run, grid, [&](size_t k, size_t i, double& scale) {
-      scale = std::abs(Lk(k - 1, i)) + 1e-300;
+      scale = std::max(std::abs(Lk(k - 1, i)), floor);
       return -V(k - 1, i) - (Lk(k, i) - Lk(k - 1, i));
     }, c));
     // (28): L_k <= L_0 - (lambda_m / 2) sum_{j<k} s_phi_j^T s_phi_j, lambda_m the smallest
@@ -224,7 +265,7 @@ std::vector<Claim> check_run(const Scenario& s, const RunResult& run) {
     c.id = "lyapunov_28";
     c.statement = "(28) L_k(t) <= L_0(t) - (lambda_m/2) sum_{j<k} s_phi_j^T s_phi_j";
     out.push_back(pointwise_claim(run, grid, [&](size_t k, size_t i, double& scale) {
-      scale = std::abs(Lk(0, i)) + 1e-300;
+      scale = std::max(std::abs(Lk(0, i)), floor);
       return Lk(0, i) - 0.5 * lambda_m * S[k][static_cast<Eigen::Index>(i)] - Lk(k, i);
     }, c));
     out.back().note = "lambda_m = " + std::to_string(lambda_m) + " (smallest eigenvalue of M along the run)";
@@ -237,16 +278,20 @@ std::vector<Claim> check_run(const Scenario& s, const RunResult& run) {
     b.id = "lyapunov_L0_bounded";
     b.statement = "Part B: L_0(t) <= V_0(0) + t (|theta|^2/(2 gamma1) + sum d_m^2/(2 gamma2))";
     b.unit = c.unit;
-    b.margin = std::numeric_limits<double>::infinity();
+    double worst_rel = std::numeric_limits<double>::infinity();
+    bool finite = true;
     for (size_t i = 1; i < grid.size(); ++i) {
-      const double m = V(0, 0) + grid[i] * rate - Lk(0, i);
-      if (m < b.margin) {
+      const double bound = V(0, 0) + grid[i] * rate;
+      const double m = bound - Lk(0, i);
+      if (!std::isfinite(m)) finite = false;
+      else if (m / bound < worst_rel) {
+        worst_rel = m / bound;
         b.margin = m;
-        b.scale = V(0, 0) + grid[i] * rate + 1e-300;
+        b.scale = bound;
         b.worst_at = at(0, grid[i]);
       }
     }
-    b.holds = b.margin >= 0;
+    b.holds = finite && b.margin >= 0;
     out.push_back(b);
   }
 

@@ -2,13 +2,18 @@
 #include <cmath>
 #include <random>
 #include <sstream>
+#include <tuple>
 
 #include "ilc/verify/claims.hpp"
 
 namespace ilc::verify {
 namespace {
 
-constexpr double kTolerance = 1e-10;  // relative: both are identities, only rounding remains
+constexpr double kTolerance2 = 1e-10;  // Property 2 is an identity: only rounding remains
+// Property 1 uses Mdot from a central difference of M(q) along q' (not the model's own mass_dot,
+// which could share an error with C): its error O(h^2) + O(eps/h) is about 1e-10 at h = 1e-5, so
+// the tolerance 1e-8 leaves a factor 100.
+constexpr double kTolerance1 = 1e-8;
 
 struct Worst {
   double value = 0.0;
@@ -21,7 +26,7 @@ std::vector<Claim> check_properties(const Manipulator& model, std::uint64_t seed
                                     const std::vector<const SignalTable*>& along) {
   const int n = model.dof(), m = model.num_params();
   const Vec theta = model.theta();
-  Mat M(n, n), Md(n, n), C(n, n), W(n, m);
+  Mat M(n, n), Md(n, n), C(n, n), W(n, m), Mp(n, n), Mm(n, n);
   Vec G(n), x(n), v(n), dv(n);
   std::mt19937_64 gen(seed);
   std::uniform_real_distribution<double> angle(-M_PI, M_PI), rate(-5.0, 5.0), unit(-1.0, 1.0);
@@ -34,13 +39,24 @@ std::vector<Claim> check_properties(const Manipulator& model, std::uint64_t seed
       dv[j] = rate(gen);
     }
     model.mass(q, M);
-    model.mass_dot(q, dq, Md);
+    // Mdot = (dM/ds) |q'| along the unit direction of q', step h = 1e-5 in q: the rounding error
+    // stays eps |M| / h relative to the derivative whatever the size of q'.
+    const double speed = dq.norm();
+    if (speed > 0) {
+      const double h = 1e-5;
+      model.mass(q + (h / speed) * dq, Mp);
+      model.mass(q - (h / speed) * dq, Mm);
+      Md = (Mp - Mm) * (speed / (2 * h));
+    } else {
+      Md.setZero();
+    }
     model.coriolis(q, dq, C);
     model.gravity(q, G);
     model.regressor(q, dq, v, dv, W);
-    // Property 1, relative to the size of the two terms it balances
+    // Property 1, relative to the natural size of its terms: |x|^2 (|Mdot| + 2 |C| + |M| |q'|);
+    // the last term keeps the measure finite where both Mdot and C vanish (e.g. sin q2 = 0).
     const double r1 = std::abs(x.dot((Md - 2 * C) * x)) /
-                      (x.squaredNorm() * (Md.norm() + 2 * C.norm()) + 1e-300);
+                      (x.squaredNorm() * (Md.norm() + 2 * C.norm() + M.norm() * speed) + 1e-300);
     if (r1 >= p1.value) p1 = {r1, where};
     // Property 2, relative to the largest term of M v' + C v + G
     const Vec rhs = M * dv + C * v + G;
@@ -83,11 +99,13 @@ std::vector<Claim> check_properties(const Manipulator& model, std::uint64_t seed
   c1.statement = "Property 1: x^T (Mdot - 2C) x = 0 (C in Christoffel form)";
   c2.id = "property2";
   c2.statement = "Property 2 (2): W(q, q', v, v') theta = M v' + C v + G";
-  for (auto [c, w] : {std::pair{&c1, &p1}, std::pair{&c2, &p2}}) {
-    c->margin = kTolerance - w->value;
-    c->scale = kTolerance;
+  for (auto [c, w, tol] : {std::tuple{&c1, &p1, kTolerance1}, std::tuple{&c2, &p2, kTolerance2}}) {
+    c->margin = tol - w->value;
+    c->scale = tol;
     c->holds = c->margin >= 0;
-    c->unit = "relative residual below tolerance 1e-10";
+    std::ostringstream u;
+    u << "relative residual below tolerance " << tol;
+    c->unit = u.str();
     std::ostringstream os;
     os << w->where << ", relative residual " << std::scientific << w->value;
     c->worst_at = os.str();

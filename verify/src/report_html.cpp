@@ -127,7 +127,7 @@ std::string report_html(const Report& r, const std::string& command_line,
        "<th>relative</th><th>worst case</th><th>holds from k</th><th>refined margin, classification</th></tr>\n";
   for (const Claim& c : r.claims)
     h << "<tr><td>" << esc(c.statement) << "<div class='small'>" << esc(c.note) << "</div></td><td class='"
-      << (c.holds ? "ok'>holds" : "bad'>violated") << "</td><td>" << fmt(c.margin) << " " << esc(c.unit)
+      << (c.holds ? "ok'>holds" : c.checked ? "bad'>violated" : "small'>not checked") << "</td><td>" << fmt(c.margin) << " " << esc(c.unit)
       << "</td><td>" << fmt(100 * c.margin / c.scale, 3) << "%</td><td>" << esc(c.worst_at) << "</td><td>"
       << (c.per_iteration.empty() ? "-" : c.first_holding_iteration < 0 ? "never" : std::to_string(c.first_holding_iteration))
       << "</td><td>" << (c.classification.empty() ? "-" : fmt(c.refined_margin) + ", " + esc(c.classification))
@@ -138,11 +138,16 @@ std::string report_html(const Report& r, const std::string& command_line,
       << ")</h2>\n<table><tr><th>claim</th><th>holds in</th><th>worst margin</th><th>worst seed</th>"
          "<th>median margin</th><th>worst draw refined</th></tr>\n";
     for (const MonteCarloClaim& m : r.monte_carlo)
-      h << "<tr><td>" << esc(m.id) << "</td><td class='" << (m.holds == r.draws ? "ok" : "bad") << "'>" << m.holds
-        << " / " << r.draws << "</td><td>" << fmt(m.worst_margin) << "</td><td>" << m.worst_seed << "</td><td>"
+      h << "<tr><td>" << esc(m.id) << "</td><td class='" << (m.holds + m.unchecked == r.draws ? "ok" : "bad") << "'>"
+        << m.holds << " / " << r.draws - m.unchecked << (m.unchecked ? " (" + std::to_string(m.unchecked) + " not checked)" : "")
+        << "</td><td>" << fmt(m.worst_margin) << "</td><td>" << m.worst_seed << "</td><td>"
         << fmt(m.median_margin) << "</td><td>"
         << (m.classification.empty() ? "-" : fmt(m.refined_margin) + ", " + esc(m.classification)) << "</td></tr>\n";
     h << "</table>\n";
+  }
+  if (!r.last_signals) {  // the run failed: no signals to plot
+    h << "<p class='bad'>The simulation failed; see the claim 'bounded'.</p></body></html>\n";
+    return h.str();
   }
   h << "<h2>Margins against iteration</h2>\n" << bounds_plot(r, scratch) << "\n" << lyapunov_margin_plot(r, scratch)
     << "\n<h2>The Lyapunov functional</h2>\n" << lyapunov_curves_plot(r, scratch)

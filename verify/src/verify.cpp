@@ -38,13 +38,18 @@ std::string classify(double base, double refined) {
 // Every violated claim of claims 2-5 is rerun once with refined numerics and classified.
 void classify_violations(const Scenario& s, std::vector<Claim>& claims) {
   bool any = false;
-  for (const Claim& c : claims) any = any || (!c.holds && c.id.rfind("property", 0) != 0);
+  for (const Claim& c : claims) any = any || (!c.holds && c.checked && c.id.rfind("property", 0) != 0);
   if (!any) return;
   Scenario fine = refined(s);
   fine.store = {fine.iterations - 1};
-  const std::vector<Claim> again = check_run(fine, simulate(fine));
+  std::vector<Claim> again;
+  try {
+    again = check_run(fine, simulate(fine));
+  } catch (const SolverError& e) {
+    again = failed_run_claims(e.what());
+  }
   for (Claim& c : claims) {
-    if (c.holds) continue;
+    if (c.holds || !c.checked) continue;
     for (const Claim& a : again)
       if (a.id == c.id) {
         c.refined_margin = a.margin;
@@ -68,11 +73,22 @@ Report run(const Scenario& scenario, const Options& o) {
     for (int k = 0; k < s.iterations; ++k) s.store.push_back(k);
   validate(s);
 
-  const RunResult base = simulate(s);
+  RunResult base;
+  std::string failure_why;
+  try {
+    base = simulate(s);
+  } catch (const SolverError& e) {
+    failure_why = e.what();
+  }
   std::vector<const SignalTable*> along;
   for (const auto& r : base.records)
     if (r.signals) along.push_back(r.signals.get());
   rep.claims = check_properties(*make_arm(s.arm), s.seed, o.property_points, along);
+  if (!failure_why.empty()) {  // the run itself did not finish: "bounded" is violated
+    for (Claim& c : failed_run_claims(failure_why)) rep.claims.push_back(c);
+    rep.all_hold = false;
+    return rep;
+  }
   const int N = s.time.num_intervals();
   for (int i = 0; i <= N; ++i) rep.grid.push_back(s.time.T * i / N);
   const int K = s.iterations;
@@ -100,7 +116,11 @@ Report run(const Scenario& scenario, const Options& o) {
           sd.seed = s.seed + static_cast<std::uint64_t>(d);
           sd.draws.clear();  // explicit run.draws are draw 0's; the others come from their seeds
           sd.store = {sd.iterations - 1};
-          per_draw[static_cast<size_t>(d)] = check_run(sd, simulate(sd));
+          try {
+            per_draw[static_cast<size_t>(d)] = check_run(sd, simulate(sd));
+          } catch (const SolverError& e) {
+            per_draw[static_cast<size_t>(d)] = failed_run_claims(e.what());
+          }
         } catch (...) {
           std::lock_guard<std::mutex> g(failure_lock);
           if (!failure) failure = std::current_exception();
@@ -119,15 +139,22 @@ Report run(const Scenario& scenario, const Options& o) {
       m.worst_margin = std::numeric_limits<double>::infinity();
       for (int d = 0; d < o.draws; ++d) {
         const Claim& x = per_draw[static_cast<size_t>(d)][c - 2 + (d == 0 ? 2 : 0)];
+        if (x.id != m.id) throw std::logic_error("verify: claims out of order in draw " + std::to_string(d));
+        if (!x.checked) {
+          ++m.unchecked;
+          continue;
+        }
         margins.push_back(x.margin);
         m.holds += x.holds ? 1 : 0;
-        if (x.margin < m.worst_margin) {
+        if (!(x.margin >= m.worst_margin)) {  // a NaN margin counts as the worst
           m.worst_margin = x.margin;
           m.worst_seed = s.seed + static_cast<std::uint64_t>(d);
         }
       }
-      std::nth_element(margins.begin(), margins.begin() + margins.size() / 2, margins.end());
-      m.median_margin = margins[margins.size() / 2];
+      if (!margins.empty()) {
+        std::nth_element(margins.begin(), margins.begin() + margins.size() / 2, margins.end());
+        m.median_margin = margins[margins.size() / 2];
+      }
       rep.monte_carlo.push_back(m);
     }
     // The worst draw of each violated claim, rerun with refined numerics.
@@ -138,15 +165,21 @@ Report run(const Scenario& scenario, const Options& o) {
       if (m.worst_seed != s.seed) sd.draws.clear();
       sd.store = {sd.iterations - 1};
       Scenario fine = refined(sd);
-      for (const Claim& a : check_run(fine, simulate(fine)))
-        if (a.id == m.id) {
-          m.refined_margin = a.margin;
-          m.classification = classify(m.worst_margin, a.margin);
-        }
+      try {
+        for (const Claim& a : check_run(fine, simulate(fine)))
+          if (a.id == m.id) {
+            m.refined_margin = a.margin;
+            m.classification = classify(m.worst_margin, a.margin);
+          }
+      } catch (const SolverError&) {
+        m.classification = "real (the refined run fails too)";
+      }
     }
   }
-  for (const Claim& c : rep.claims) rep.all_hold = rep.all_hold && c.holds;
-  for (const MonteCarloClaim& m : rep.monte_carlo) rep.all_hold = rep.all_hold && m.holds == o.draws;
+  // Claims the run could not decide (checked = false) count as neither holding nor violated.
+  for (const Claim& c : rep.claims) rep.all_hold = rep.all_hold && (c.holds || !c.checked);
+  for (const MonteCarloClaim& m : rep.monte_carlo)
+    rep.all_hold = rep.all_hold && m.holds + m.unchecked == o.draws;
   rep.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return rep;
 }
@@ -207,7 +240,7 @@ std::string report_json(const Report& r, const std::string& command_line) {
     for (double m : c.per_iteration) per.push_back(num(m));
     claims.push_back({{"id", c.id},
                       {"statement", c.statement},
-                      {"status", c.holds ? "holds" : "violated"},
+                      {"status", c.holds ? "holds" : c.checked ? "violated" : "not checked"},
                       {"margin", num(c.margin)},
                       {"relative_margin", num(c.margin / c.scale)},
                       {"unit", c.unit},
@@ -222,6 +255,7 @@ std::string report_json(const Report& r, const std::string& command_line) {
   for (const MonteCarloClaim& m : r.monte_carlo)
     mc.push_back({{"id", m.id},
                   {"holds_in_draws", m.holds},
+                  {"not_checked_in_draws", m.unchecked},
                   {"draws", r.draws},
                   {"worst_margin", num(m.worst_margin)},
                   {"worst_seed", m.worst_seed},

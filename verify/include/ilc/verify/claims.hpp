@@ -17,10 +17,11 @@ struct Claim {
   std::string id;         // e.g. "bound_q"
   std::string statement;  // the claim with its equation number
   bool holds = true;
-  double margin = 0.0;    // >= 0 iff holds
+  bool checked = true;    // false: the run could not decide it (e.g. K < 2); then holds is false too
+  double margin = 0.0;    // >= 0 iff holds; a non-finite margin is a violation
   double scale = 1.0;     // what the margin is measured against (margin / scale is relative)
   std::string unit;
-  std::string worst_at;   // "k = 20, t = 1.954 s, joint 2"
+  std::string worst_at;   // "k = 20, t = 1.954 s, joint 2": where margin / scale is smallest
   std::vector<double> per_iteration;  // margin of each iteration, where the claim is per iteration
   int first_holding_iteration = -1;   // from which the claim holds through the last; -1 never
   // For a violation: the same claim rerun with tolerances ten times tighter and half the grid.
@@ -40,6 +41,10 @@ std::vector<Claim> check_properties(const Manipulator& model, std::uint64_t seed
 // iteration; the decrease (21)/(27), the sum bound (28) and the bound on L_0 (Part B); and the
 // boundedness of the signals.
 std::vector<Claim> check_run(const Scenario& s, const RunResult& run);
+
+// What check_run returns when the run itself failed (a non-finite state, a solver failure): the
+// same claims in the same order, "bounded" violated with the reason, the others not checked.
+std::vector<Claim> failed_run_claims(const std::string& why);
 
 // L_k(t_i) of (21) from a record's Lyapunov columns.
 Vec lyapunov_functional(const Scenario& s, const IterationRecord& r);

@@ -41,6 +41,7 @@ struct FalsifyResult {
 struct MonteCarloClaim {
   std::string id;
   int holds = 0;            // draws in which it holds
+  int unchecked = 0;        // draws that could not decide it (their simulation failed)
   double worst_margin = 0;  // and the seed of that draw
   std::uint64_t worst_seed = 0;
   double median_margin = 0;
