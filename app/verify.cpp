@@ -96,7 +96,7 @@ int verify(const VerifyOptions& o) {
     std::printf("\nover %d draws (seeds %llu..%llu):\n%-22s %8s %13s %12s %13s  %s\n", rep.draws,
                 static_cast<unsigned long long>(s.seed),
                 static_cast<unsigned long long>(s.seed + rep.draws - 1), "claim", "holds",
-                "worst margin", "worst seed", "median", "classification of the worst");
+                "worst rel.", "worst seed", "median rel.", "classification of the worst");
     for (const auto& m : rep.monte_carlo)
       std::printf("%-22s %4d/%-3d %13.4e %12llu %13.4e  %s\n", m.id.c_str(), m.holds, rep.draws,
                   m.worst_margin, static_cast<unsigned long long>(m.worst_seed), m.median_margin,

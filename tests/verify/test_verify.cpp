@@ -232,7 +232,7 @@ BOOST_AUTO_TEST_CASE(monte_carlo_results_do_not_depend_on_the_thread_count) {
     return kept.str();
   };
   const std::string one = report(1), two = report(2);
-  BOOST_TEST(one.find("\"holds_in_draws\"") != std::string::npos);
+  BOOST_TEST(one.find("\"worst_relative_margin\"") != std::string::npos);
   BOOST_TEST((one == two));
   fs::remove_all(d);
 }

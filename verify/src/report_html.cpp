@@ -135,8 +135,8 @@ std::string report_html(const Report& r, const std::string& command_line,
   h << "</table>\n";
   if (!r.monte_carlo.empty()) {
     h << "<h2>Over " << r.draws << " draws (seeds " << s.seed << ".." << s.seed + r.draws - 1
-      << ")</h2>\n<table><tr><th>claim</th><th>holds in</th><th>worst margin</th><th>worst seed</th>"
-         "<th>median margin</th><th>worst draw refined</th></tr>\n";
+      << ")</h2>\n<table><tr><th>claim</th><th>holds in</th><th>worst relative margin</th><th>worst seed</th>"
+         "<th>median relative margin</th><th>worst draw refined</th></tr>\n";
     for (const MonteCarloClaim& m : r.monte_carlo)
       h << "<tr><td>" << esc(m.id) << "</td><td class='" << (m.holds + m.unchecked == r.draws ? "ok" : "bad") << "'>"
         << m.holds << " / " << r.draws - m.unchecked << (m.unchecked ? " (" + std::to_string(m.unchecked) + " not checked)" : "")
@@ -152,15 +152,28 @@ std::string report_html(const Report& r, const std::string& command_line,
   h << "<h2>Margins against iteration</h2>\n" << bounds_plot(r, scratch) << "\n" << lyapunov_margin_plot(r, scratch)
     << "\n<h2>The Lyapunov functional</h2>\n" << lyapunov_curves_plot(r, scratch)
     << "\n<h2>Signals of seed " << s.seed << " at the last iteration</h2>\n" << signals_plot(r, scratch) << "\n";
-  std::uint64_t worst_seed = s.seed;
+  std::uint64_t worst_seed = s.seed;  // the draw with the largest position error (36)
   double worst = 0;
   for (const MonteCarloClaim& m : r.monte_carlo)
     if (m.id == "bound_q" && m.worst_margin < worst) worst = m.worst_margin, worst_seed = m.worst_seed;
   const std::string scen = scenario_arg.empty() ? "" : scenario_arg + " ";
-  h << "<h2>Replay</h2>\n<p>This report: <code>" << esc(command_line) << "</code></p>\n<p>The worst draw's run, "
-    << "its signals and plots: <code>ilc simulate " << esc(scen) << "--scheme error-tracking --seed " << worst_seed
-    << " --iterations " << s.iterations << " --out results/replay</code>; its verification: <code>ilc verify "
-    << esc(scen) << "--seed " << worst_seed << " --iterations " << s.iterations << "</code></p>\n";
+  h << "<h2>Replay</h2>\n<p>This report: <code>" << esc(command_line) << "</code></p>\n";
+  if (!s.draws.empty() && worst_seed == s.seed) {
+    h << "<p>The scenario lists its random numbers (run.draws): <code>ilc simulate " << esc(scen)
+      << "--scheme error-tracking --iterations " << s.iterations << " --out results/replay</code> replays its run.</p>\n";
+  } else if (!s.draws.empty()) {
+    h << "<p>The draw with the largest position error is seed " << worst_seed << "; to replay it, remove "
+      << "run.draws from the scenario and pass <code>--seed " << worst_seed << "</code>.</p>\n";
+  } else {
+    h << "<p>The draw with the largest position error (seed " << worst_seed << "): <code>ilc simulate " << esc(scen)
+      << "--scheme error-tracking --seed " << worst_seed << " --iterations " << s.iterations
+      << " --out results/replay</code>; its verification: <code>ilc verify " << esc(scen) << "--seed "
+      << worst_seed << " --iterations " << s.iterations << "</code></p>\n";
+  }
+  if (r.falsified)
+    h << "<p>The falsifier's worst case for " << esc(r.falsified->claim) << " (relative margin "
+      << fmt(r.falsified->worst_margin) << " after " << r.falsified->simulations
+      << " simulations): <code>ilc verify worst_case.yaml</code> in this folder.</p>\n";
   h << "<p class='small'>ilc-toolkit " << toolkit_version() << ". Margins are at or above 0 exactly when a claim "
        "holds; relative margins divide by the bound (or by the functional's value where the worst case sits). "
        "Theorem 1 promises (35)-(36) only as k grows: a bound that does not hold at the last iteration is "

@@ -144,10 +144,11 @@ Report run(const Scenario& scenario, const Options& o) {
           ++m.unchecked;
           continue;
         }
-        margins.push_back(x.margin);
+        const double rel = x.margin / x.scale;  // relative, as the claims rank their worst case
+        margins.push_back(rel);
         m.holds += x.holds ? 1 : 0;
-        if (!(x.margin >= m.worst_margin)) {  // a NaN margin counts as the worst
-          m.worst_margin = x.margin;
+        if (!(rel >= m.worst_margin)) {  // a NaN margin counts as the worst
+          m.worst_margin = rel;
           m.worst_seed = s.seed + static_cast<std::uint64_t>(d);
         }
       }
@@ -168,8 +169,8 @@ Report run(const Scenario& scenario, const Options& o) {
       try {
         for (const Claim& a : check_run(fine, simulate(fine)))
           if (a.id == m.id) {
-            m.refined_margin = a.margin;
-            m.classification = classify(m.worst_margin, a.margin);
+            m.refined_margin = a.margin / a.scale;
+            m.classification = classify(m.worst_margin, m.refined_margin);
           }
       } catch (const SolverError&) {
         m.classification = "real (the refined run fails too)";
@@ -257,10 +258,10 @@ std::string report_json(const Report& r, const std::string& command_line) {
                   {"holds_in_draws", m.holds},
                   {"not_checked_in_draws", m.unchecked},
                   {"draws", r.draws},
-                  {"worst_margin", num(m.worst_margin)},
+                  {"worst_relative_margin", num(m.worst_margin)},
                   {"worst_seed", m.worst_seed},
-                  {"median_margin", num(m.median_margin)},
-                  {"refined_margin", num(m.refined_margin)},
+                  {"median_relative_margin", num(m.median_margin)},
+                  {"refined_relative_margin", num(m.refined_margin)},
                   {"classification", m.classification}});
   const Scenario& s = r.scenario;
   json j = {{"tool", "ilc verify"},

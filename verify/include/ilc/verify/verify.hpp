@@ -42,9 +42,9 @@ struct MonteCarloClaim {
   std::string id;
   int holds = 0;            // draws in which it holds
   int unchecked = 0;        // draws that could not decide it (their simulation failed)
-  double worst_margin = 0;  // and the seed of that draw
+  double worst_margin = 0;  // the smallest relative margin (margin / scale) over the draws, its seed:
   std::uint64_t worst_seed = 0;
-  double median_margin = 0;
+  double median_margin = 0;  // relative
   // The worst draw's violation rerun with refined numerics (empty when it holds).
   std::string classification;
   double refined_margin = std::numeric_limits<double>::quiet_NaN();
