@@ -88,7 +88,7 @@ std::string signals_plot(const Report& r, const std::string& scratch) {
   }
   const double th = r.scenario.time.t_h, T = r.scenario.time.T;
   plot << "set multiplot layout 1,2 title 'Errors at the last iteration k = " << r.scenario.iterations - 1
-       << " (seed " << r.scenario.seed << ") with the bounds of (36) on [t_h, T]'\n"
+       << " (seed " << r.last_signals_seed << ") with the bounds of (36) on [t_h, T]'\n"
        << "set grid\nset xlabel 't (s)'\nset key top right\nset xrange [" << th << ":" << T << "]\n"
        << "set ylabel 'q~ (rad)'\nplot ";
   for (int j = 0; j < n; ++j) plot << (j ? ", " : "") << "@s@ u 1:" << 2 + 2 * j << " w l t 'q~_" << j + 1 << "'";
@@ -151,7 +151,8 @@ std::string report_html(const Report& r, const std::string& command_line,
   }
   h << "<h2>Margins against iteration</h2>\n" << bounds_plot(r, scratch) << "\n" << lyapunov_margin_plot(r, scratch)
     << "\n<h2>The Lyapunov functional</h2>\n" << lyapunov_curves_plot(r, scratch)
-    << "\n<h2>Signals of seed " << s.seed << " at the last iteration</h2>\n" << signals_plot(r, scratch) << "\n";
+    << "\n<h2>The draw with the largest position error: seed " << r.last_signals_seed
+    << ", last iteration</h2>\n" << signals_plot(r, scratch) << "\n";
   std::uint64_t worst_seed = s.seed;  // the draw with the largest position error (36)
   double worst = 0;
   for (const MonteCarloClaim& m : r.monte_carlo)

@@ -96,6 +96,7 @@ Report run(const Scenario& scenario, const Options& o) {
     if (k < K && (rep.lyapunov_curves.empty() || rep.lyapunov_curves.back().first < k))
       rep.lyapunov_curves.emplace_back(k, lyapunov_functional(s, base.records[static_cast<size_t>(k)]));
   rep.last_signals = base.records.back().signals;
+  rep.last_signals_seed = s.seed;
   for (Claim& c : check_run(s, base)) rep.claims.push_back(c);
   classify_violations(s, rep.claims);
 
@@ -177,6 +178,19 @@ Report run(const Scenario& scenario, const Options& o) {
       }
     }
   }
+  // The page shows the signals of the draw with the largest position error (36).
+  for (const MonteCarloClaim& m : rep.monte_carlo)
+    if (m.id == "bound_q" && m.worst_seed != s.seed && m.unchecked == 0) {
+      Scenario sd = s;
+      sd.seed = m.worst_seed;
+      sd.draws.clear();
+      sd.store = {sd.iterations - 1};
+      try {
+        rep.last_signals = simulate(sd).records.back().signals;
+        rep.last_signals_seed = m.worst_seed;
+      } catch (const SolverError&) {
+      }
+    }
   // Claims the run could not decide (checked = false) count as neither holding nor violated.
   for (const Claim& c : rep.claims) rep.all_hold = rep.all_hold && (c.holds || !c.checked);
   for (const MonteCarloClaim& m : rep.monte_carlo)

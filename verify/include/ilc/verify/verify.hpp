@@ -60,7 +60,8 @@ struct Report {
   // For the page: L_k(t) of draw 0 for a few k on the grid, and draw 0's last signals.
   std::vector<double> grid;
   std::vector<std::pair<int, Vec>> lyapunov_curves;
-  std::shared_ptr<const SignalTable> last_signals;
+  std::shared_ptr<const SignalTable> last_signals;  // of the draw with the largest position error
+  std::uint64_t last_signals_seed = 0;
   std::optional<FalsifyResult> falsified;  // with --falsify
 };
 
