@@ -169,6 +169,9 @@ BOOST_AUTO_TEST_CASE(planted_scheme_defects_break_their_claims) {
   no_a.controller.desired_error_from_initial_error = false;
   const auto a = verify::run(no_a, o);
   BOOST_TEST(!find(a.claims, "V0_zero").holds);
+  BOOST_TEST(!find(a.claims, "desired_error").holds);  // the run's q~*(0) = 0 != q~(0)
+  BOOST_TEST(find(a.claims, "desired_error").worst_at.find("(a) in the run") != std::string::npos);
+  BOOST_TEST(find(good.claims, "desired_error").holds);
   BOOST_TEST(!find(a.claims, "lyapunov_27").holds);
   BOOST_TEST(!find(a.claims, "lyapunov_decrease").holds);
   BOOST_TEST_MESSAGE("without (a): decrease " << find(a.claims, "lyapunov_decrease").margin << " at "

@@ -185,10 +185,26 @@ std::vector<Claim> check_run(const Scenario& s, const RunResult& run) {
       d.eval(tl, qs2, dqs2, ddqs2);
       note(std::max({qs2.cwiseAbs().maxCoeff(), th * dqs2.cwiseAbs().maxCoeff(),
                      th * th * ddqs2.cwiseAbs().maxCoeff()}), "(c) left limit at t_h", tl);
+      // And what the run used, where its signals were kept: (a) and (b) on the recorded q~*.
+      if (r.signals) {
+        const SignalTable& t = *r.signals;
+        for (int j = 1; j <= n; ++j) {
+          const std::string js = std::to_string(j);
+          const int qe = t.column("q_err_" + js), qes = t.column("q_err_star_" + js);
+          const int de = t.column("dq_err_" + js), des = t.column("dq_err_star_" + js);
+          note(std::max(std::abs(t.data(0, qes) - t.data(0, qe)), std::abs(t.data(0, des) - t.data(0, de))),
+               "(a) in the run, joint " + js, 0.0);
+          for (Eigen::Index i = 0; i < t.data.rows(); ++i)
+            if (t.data(i, 0) >= s.time.t_h)
+              note(std::max(std::abs(t.data(i, qes)), std::abs(t.data(i, des))), "(b) in the run, joint " + js,
+                   t.data(i, 0));
+        }
+      }
     }
     c.margin = c.scale - worst;
     c.holds = c.margin >= 0;
-    c.note = "q~* rebuilt by (5)-(6) from each iteration's q~(0), dq~(0)";
+    c.note = "q~* rebuilt by (5)-(6) from each iteration's q~(0), dq~(0), and (a), (b) on the q~* the "
+             "run recorded (every iteration of the scenario's own draw)";
     out.push_back(c);
 
     // V_k(0) = 0 in the run: s_k(0) = 0 by (a), so s_phi_k(0) = 0 exactly; 1e-20 J allows rounding.
