@@ -71,6 +71,11 @@ int main(int argc, char** argv) {
   v->add_option("--budget", ver.budget, "Simulations the falsifier may use")
       ->check(CLI::Range(1, 1000000))
       ->capture_default_str();
+  v->add_option("--shape-knots", ver.shape_knots,
+                "Knots per joint of the disturbance shape the falsifier searches (0: only the model's\n"
+                "disturbance scales)")
+      ->check(CLI::Range(0, 1000))
+      ->capture_default_str();
   v->add_option("--algorithm", ver.algorithm, "NLopt algorithm of the falsifier (e.g. LN_SBPLX, GN_ISRES, LN_COBYLA)")
       ->capture_default_str();
   v->add_option("--out", ver.out, "Output folder (default: results/<scenario name>_verify)");

@@ -51,6 +51,7 @@ int verify(const VerifyOptions& o) {
       fo.budget = o.budget;
       fo.algorithm = o.algorithm;
       fo.seed = s.seed;
+      fo.shape_knots = o.shape_knots;
       std::fprintf(stderr, "ilc verify: falsifying %s with %s, %d simulations...\n", fo.claim.c_str(),
                    fo.algorithm.c_str(), fo.budget);
       rep.falsified = ilc::verify::falsify(s, fo);

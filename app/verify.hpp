@@ -18,6 +18,7 @@ struct VerifyOptions {
   std::string claim = "lyapunov_decrease";
   int budget = 200;
   std::string algorithm = "LN_SBPLX";
+  int shape_knots = 9;
   std::string command_line;
 };
 

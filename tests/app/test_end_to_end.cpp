@@ -6,6 +6,8 @@
 #include "ilc/sim/runner.hpp"
 #include "ilc/sim/scenario_yaml.hpp"
 
+#include <cmath>
+
 using namespace ilc;
 
 BOOST_AUTO_TEST_CASE(error_tracking_J_falls_fivefold_over_the_paper_run) {
@@ -58,4 +60,43 @@ BOOST_AUTO_TEST_CASE(both_schemes_start_from_the_drawn_initial_state) {
     BOOST_TEST(t.data(0, t.column("s_1")) == 0.0, boost::test_tools::tolerance(1e-14));
     BOOST_TEST(t.data(0, t.column("s_2")) == 0.0, boost::test_tools::tolerance(1e-14));
   }
+}
+
+BOOST_AUTO_TEST_CASE(explicit_disturbance_shapes_replace_the_model) {
+  Scenario s = paper_scenario();
+  s.iterations = 1;
+  s.store = {0};
+  Mat w(2, 3);
+  w << 1.0, -1.0, 1.0,  // joint 1: +d_m at t = 0 and T, -d_m at T/2
+      0.0, 0.5, 0.0;    // joint 2: a tent of height d_m / 2
+  s.disturbance_shapes = {w};
+  validate(s);
+  const RunResult r = run_scheme(s, Scheme::kErrorTracking, draw_uniform(2, 1, s.seed));
+  const SignalTable& t = *r.records[0].signals;
+  const auto at = [&](double time, int j) {
+    const Eigen::Index i = static_cast<Eigen::Index>(std::llround(time / s.time.grid_step));
+    return t.data(i, t.column("dist_" + std::to_string(j)));
+  };
+  const double dm = s.disturbance.bound[0];  // 0.5 for both joints
+  BOOST_TEST(at(0.0, 1) == dm);
+  BOOST_TEST(at(2.0, 1) == -dm);
+  BOOST_TEST(at(1.0, 1) == 0.0, boost::test_tools::tolerance(1e-15));  // halfway down
+  BOOST_TEST(at(2.0, 2) == 0.5 * dm);
+  BOOST_TEST(at(4.0, 2) == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(disturbance_shapes_are_validated_and_round_trip) {
+  Scenario s = paper_scenario();
+  s.iterations = 1;
+  s.store = {0};
+  Mat w = Mat::Constant(2, 4, 0.25);
+  s.disturbance_shapes = {w};
+  const Scenario back = parse_scenario(scenario_to_yaml(s), "shapes.yaml");
+  BOOST_REQUIRE_EQUAL(back.disturbance_shapes.size(), 1u);
+  BOOST_TEST((back.disturbance_shapes[0] == w));
+  s.disturbance_shapes[0](1, 2) = 1.5;
+  BOOST_CHECK_EXCEPTION(validate(s), InputError, [](const InputError& e) {
+    return std::string(e.what()).find("run.disturbance_shapes[0][1][2] = 1.5: must be in [-1, 1]") !=
+           std::string::npos;
+  });
 }

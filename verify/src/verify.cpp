@@ -207,24 +207,52 @@ FalsifyResult falsify(const Scenario& scenario, const FalsifyOptions& o) {
   if (std::none_of(probe.begin(), probe.end(), [&](const Claim& c) { return c.id == o.claim; }))
     throw InputError("--claim " + o.claim + ": not a claim the falsifier can target (e.g. "
                      "lyapunov_decrease, lyapunov_27, bound_q, bound_s)");
-  const int K = s.iterations, m = 3 * s.dof();
+  const int K = s.iterations, n = s.dof(), M = o.shape_knots;
+  const int per = M > 0 ? 2 * n + n * M : 3 * n;  // variables per iteration
   const Draws start = scenario_draws(s);
-  Vec x0(K * m);
-  for (int k = 0; k < K; ++k) x0.segment(k * m, m) = start.r[static_cast<size_t>(k)];
+  Vec x0(K * per);
+  for (int k = 0; k < K; ++k) {
+    const Vec& r = start.r[static_cast<size_t>(k)];
+    if (M == 0) {
+      x0.segment(k * per, per) = r;
+      continue;
+    }
+    x0.segment(k * per, 2 * n) = r.tail(2 * n);  // the initial-state draws
+    Vec d(n);
+    for (int i = 0; i < M; ++i) {  // the model's disturbance at the knots, over its bound
+      s.disturbance.eval(s.time.T * i / (M - 1), r.head(n), d);
+      for (int j = 0; j < n; ++j) x0[k * per + 2 * n + j * M + i] = d[j] / s.disturbance.bound[j];
+    }
+  }
   FalsifyResult res;
   res.claim = o.claim;
   res.algorithm = o.algorithm;
   auto with = [&](const Vec& x) {
     Scenario c = s;
     c.draws.resize(static_cast<size_t>(K));
-    for (int k = 0; k < K; ++k) c.draws[static_cast<size_t>(k)] = x.segment(k * m, m);
+    if (M > 0) c.disturbance_shapes.assign(static_cast<size_t>(K), Mat(n, M));
+    for (int k = 0; k < K; ++k) {
+      if (M == 0) {
+        c.draws[static_cast<size_t>(k)] = x.segment(k * per, per);
+        continue;
+      }
+      Vec r = start.r[static_cast<size_t>(k)];  // its disturbance scales are unused: shapes replace them
+      r.tail(2 * n) = x.segment(k * per, 2 * n);
+      c.draws[static_cast<size_t>(k)] = r;
+      for (int j = 0; j < n; ++j)
+        c.disturbance_shapes[static_cast<size_t>(k)].row(j) = x.segment(k * per + 2 * n + j * M, M).transpose();
+    }
     return c;
   };
+  Vec lower = Vec::Zero(K * per), upper = Vec::Ones(K * per);
+  if (M > 0)
+    for (int k = 0; k < K; ++k) lower.segment(k * per + 2 * n, n * M).setConstant(-1.0);
   auto objective = [&](const Vec& x) {
     double rel = HUGE_VAL;
     try {
-      for (const Claim& c : check_run(with(x), simulate(with(x))))
-        if (c.id == o.claim) rel = c.margin / c.scale;
+      const Scenario c = with(x);
+      for (const Claim& cl : check_run(c, simulate(c)))
+        if (cl.id == o.claim) rel = cl.margin / cl.scale;
     } catch (const SolverError&) {
       // A candidate the solver cannot simulate is no counterexample: worst value, search goes on.
     }
@@ -237,8 +265,7 @@ FalsifyResult falsify(const Scenario& scenario, const FalsifyOptions& o) {
   so.algorithm = o.algorithm;
   so.max_evaluations = o.budget;
   so.seed = o.seed;
-  const opt::SearchResult r =
-      opt::minimize(objective, Vec::Zero(K * m), Vec::Ones(K * m), x0, so);
+  const opt::SearchResult r = opt::minimize(objective, lower, upper, x0, so);
   res.worst_margin = r.f;
   res.stop_reason = r.stop_reason;
   res.worst = with(r.x);
@@ -297,8 +324,9 @@ std::string report_json(const Report& r, const std::string& command_line) {
     const FalsifyResult& f = *r.falsified;
     j["falsify"] = {{"claim", f.claim},
                     {"algorithm", f.algorithm},
-                    {"searched", "every iteration's draws r_1..r_3n in [0, 1] (initial state of (45), "
-                                 "disturbance scales); not the disturbance's shape"},
+                    {"searched", "every iteration's initial-state draws of (45) in [0, 1] and its "
+                                 "disturbance shape (knots in [-1, 1] times d_m), or with no knots the "
+                                 "model's disturbance scales"},
                     {"simulations", f.simulations},
                     {"stop_reason", f.stop_reason},
                     {"relative_margin_at_seed", num(f.start_margin)},

@@ -54,6 +54,8 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
   in.q0 = rec.q0;
   in.dq0 = rec.dq0;
   in.dist_scale = disturbance_scales(r_k, n);
+  if (!s_.disturbance_shapes.empty()) in.dist_shape = &s_.disturbance_shapes[static_cast<size_t>(k)];
+  in.T = s_.time.T;
   loop_.begin_iteration(in, prev_);
 
   rec.max_abs_q_err.setZero(n);

@@ -152,6 +152,23 @@ void validate(const Scenario& s) {
           fail(f + "[" + std::to_string(i) + "]", s.draws[k][i], "must be in [0, 1], the range of (45)");
     }
   }
+  if (!s.disturbance_shapes.empty()) {
+    if (static_cast<int>(s.disturbance_shapes.size()) < s.iterations)
+      fail("run.disturbance_shapes", static_cast<double>(s.disturbance_shapes.size()),
+           "rows: must give one per iteration (" + std::to_string(s.iterations) + ")");
+    for (size_t k = 0; k < s.disturbance_shapes.size(); ++k) {
+      const Mat& w = s.disturbance_shapes[k];
+      const std::string f = "run.disturbance_shapes[" + std::to_string(k) + "]";
+      length(f, w.rows(), n);
+      if (w.cols() < 2 || w.cols() != s.disturbance_shapes[0].cols())
+        fail(f, static_cast<double>(w.cols()), "knots: need at least 2, the same in every iteration");
+      for (Eigen::Index j = 0; j < w.rows(); ++j)
+        for (Eigen::Index i = 0; i < w.cols(); ++i)
+          if (!(std::abs(w(j, i)) <= 1.0))
+            fail(f + "[" + std::to_string(j) + "][" + std::to_string(i) + "]", w(j, i),
+                 "must be in [-1, 1]: the shape is scaled by the bound d_{j,m}");
+    }
+  }
   // Stored signals: about (14 n + m + 1) doubles per grid point and stored iteration, per scheme.
   const double bytes = 2.0 * static_cast<double>(stored_iterations(s).size()) * (N + 1) *
                        (14.0 * n + 4) * sizeof(double);

@@ -248,7 +248,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     }
 
     const Field run = top.at("run");
-    run.map_with({"iterations", "seed", "store", "draws"});
+    run.map_with({"iterations", "seed", "store", "draws", "disturbance_shapes"});
     s.iterations = static_cast<int>(run.at("iterations").integer(1, kMaxIterations));
     s.seed = static_cast<std::uint64_t>(run.at("seed").integer(0, kMaxSeed));
     if (run.has("store")) {
@@ -260,6 +260,21 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     if (run.has("draws")) {
       const Field dr = run.at("draws");
       for (size_t k = 0; k < dr.seq(); ++k) s.draws.push_back(dr.at(k).vec());
+    }
+    if (run.has("disturbance_shapes")) {
+      const Field ds = run.at("disturbance_shapes");
+      for (size_t k = 0; k < ds.seq(); ++k) {
+        const Field it = ds.at(k);
+        std::vector<Vec> rows;
+        for (size_t j = 0; j < it.seq(); ++j) rows.push_back(it.at(j).vec());
+        const Eigen::Index M = rows.empty() ? 0 : rows[0].size();
+        Mat w(static_cast<Eigen::Index>(rows.size()), M);
+        for (size_t j = 0; j < rows.size(); ++j) {
+          if (rows[j].size() != M) it.at(j).fail("every joint needs the same number of knots");
+          w.row(static_cast<Eigen::Index>(j)) = rows[j].transpose();
+        }
+        s.disturbance_shapes.push_back(w);
+      }
     }
     validate(s);
     return s;
@@ -375,6 +390,11 @@ std::string scenario_to_yaml(const Scenario& s, const std::string& comment) {
     r["run"]["store"] = st;
   }
   for (const Vec& d : s.draws) r["run"]["draws"].push_back(seq(d));
+  for (const Mat& w : s.disturbance_shapes) {
+    YAML::Node it(YAML::NodeType::Sequence);
+    for (Eigen::Index j = 0; j < w.rows(); ++j) it.push_back(seq(w.row(j).transpose()));
+    r["run"]["disturbance_shapes"].push_back(it);
+  }
   YAML::Emitter out;
   out.SetDoublePrecision(17);  // every double reads back to the same value
   out << r;

@@ -47,6 +47,10 @@ struct IterationInputs {
   const ReferenceSet* reference = nullptr;
   Vec q0, dq0;     // x_k(0), from (45)
   Vec dist_scale;  // r_j(k) of the disturbance
+  // An explicit shape (n x M knots on [0, T], values in [-1, 1], times d_{j,m}) instead of the
+  // disturbance model; null: the model.
+  const Mat* dist_shape = nullptr;
+  double T = 0.0;  // trial length, for the knots of dist_shape
 };
 
 // Every signal of the closed loop at one (t, x); what the rhs uses and what records keep.

@@ -53,6 +53,10 @@ struct Scenario {
   // Explicit random numbers, one row of 3n per iteration (sim/draws.hpp's order), instead of
   // drawing from the seed: a falsifier's worst case replays exactly. Empty: from the seed.
   std::vector<Vec> draws;
+  // Explicit disturbance shapes, one n x M matrix per iteration: d_j(t) = d_{j,m} w_j(t), w_j
+  // linear between M equally spaced knots on [0, T] with values in [-1, 1], so |d_j| <= d_{j,m}.
+  // They replace the disturbance model (and its draws) in those iterations. Empty: the model.
+  std::vector<Mat> disturbance_shapes;
 
   int dof() const;
 };

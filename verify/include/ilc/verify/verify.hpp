@@ -18,19 +18,23 @@ struct Options {
   int threads = 0;             // 0: all cores; the results do not depend on it
 };
 
-// --falsify: an adversarial search (NLopt) over the scenario's uncertainty, every iteration's
-// draws (initial state of (45), disturbance scales) within their ranges, for the draws that
-// minimise one claim's relative margin. The disturbance's shape is not searched (yet).
+// --falsify: an adversarial search (NLopt) over the scenario's uncertainty for the case that
+// minimises one claim's relative margin: every iteration's initial-state draws of (45) within
+// their ranges and, with shape_knots M > 0, every iteration's disturbance shape within its bound
+// (M knots per joint in [-1, 1] times d_{j,m}, linear between them); with M = 0 the disturbance
+// keeps its model and only its scale draws are searched.
 struct FalsifyOptions {
   std::string claim = "lyapunov_decrease";  // a claim of check_run
   int budget = 200;                         // simulations
   std::string algorithm = "LN_SBPLX";
   std::uint64_t seed = 1;                   // for stochastic algorithms
+  int shape_knots = 9;                      // 0: search the model's disturbance scales instead
 };
 
 struct FalsifyResult {
   std::string claim, algorithm, stop_reason;
-  double start_margin = 0;   // relative margin at the scenario's own draws
+  double start_margin = 0;   // relative margin at the start: the scenario's own draws (with shapes,
+                             // its disturbance sampled at the knots)
   double worst_margin = 0;   // relative margin of the worst case found
   int simulations = 0;
   int first_violation = -1;  // simulations until the first violation; -1: none found
