@@ -111,6 +111,9 @@ int verify(const VerifyOptions& o) {
                 f.first_violation > 0 ? (", first violation after " + std::to_string(f.first_violation) +
                                          " simulations").c_str()
                                       : ", no violation found");
+    if (f.failed_simulations > 0)
+      std::printf("falsify: %d candidate(s) could not be simulated: possible counterexamples to boundedness\n",
+                  f.failed_simulations);
   }
   std::printf("%s; report in %s\n", rep.all_hold ? "every claim holds" : "some claims are violated",
               std::filesystem::absolute(std::filesystem::path(out) / "report.json").string().c_str());

@@ -246,7 +246,8 @@ BOOST_AUTO_TEST_CASE(falsifier_worst_case_replays_exactly) {
   verify::FalsifyOptions fo;
   fo.budget = 8;
   const verify::FalsifyResult f = verify::falsify(s, fo);
-  BOOST_TEST(f.simulations == 8);
+  BOOST_TEST(f.simulations == 8);  // the start plus 7 of the search
+  BOOST_TEST(f.failed_simulations == 0);
   BOOST_TEST(f.worst_margin <= f.start_margin);  // the search keeps its best, the seed's is the first
   BOOST_REQUIRE_EQUAL(f.worst.draws.size(), 3u);
   // Written as YAML and read back, the worst case gives the same margin, bit for bit.

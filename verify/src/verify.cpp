@@ -203,8 +203,8 @@ FalsifyResult falsify(const Scenario& scenario, const FalsifyOptions& o) {
   Scenario s = scenario;
   s.store = {s.iterations - 1};
   validate(s);
-  const std::vector<Claim> probe = check_run(s, simulate(s));
-  if (std::none_of(probe.begin(), probe.end(), [&](const Claim& c) { return c.id == o.claim; }))
+  const std::vector<Claim> ids = failed_run_claims("");  // the claims check_run returns
+  if (std::none_of(ids.begin(), ids.end(), [&](const Claim& c) { return c.id == o.claim; }))
     throw InputError("--claim " + o.claim + ": not a claim the falsifier can target (e.g. "
                      "lyapunov_decrease, lyapunov_27, bound_q, bound_s)");
   const int K = s.iterations, n = s.dof(), M = o.shape_knots;
@@ -254,21 +254,24 @@ FalsifyResult falsify(const Scenario& scenario, const FalsifyOptions& o) {
       for (const Claim& cl : check_run(c, simulate(c)))
         if (cl.id == o.claim) rel = cl.margin / cl.scale;
     } catch (const SolverError&) {
-      // A candidate the solver cannot simulate is no counterexample: worst value, search goes on.
+      // Not scored as a counterexample to the claim (worst value, the search goes on), but
+      // counted and reported: a failed run may be a counterexample to boundedness.
+      ++res.failed_simulations;
     }
     ++res.simulations;
-    if (res.simulations == 1) res.start_margin = rel;
     if (rel < 0 && res.first_violation < 0) res.first_violation = res.simulations;
     return rel;
   };
+  res.start_margin = objective(x0);  // the start, evaluated first whatever the algorithm
   opt::SearchOptions so;
   so.algorithm = o.algorithm;
-  so.max_evaluations = o.budget;
+  so.max_evaluations = std::max(1, o.budget - 1);
   so.seed = o.seed;
   const opt::SearchResult r = opt::minimize(objective, lower, upper, x0, so);
-  res.worst_margin = r.f;
+  const bool start_is_worst = !(r.f < res.start_margin);
+  res.worst_margin = start_is_worst ? res.start_margin : r.f;
   res.stop_reason = r.stop_reason;
-  res.worst = with(r.x);
+  res.worst = with(start_is_worst ? x0 : r.x);
   res.worst.store.clear();
   return res;
 }
@@ -328,6 +331,7 @@ std::string report_json(const Report& r, const std::string& command_line) {
                                  "disturbance shape (knots in [-1, 1] times d_m), or with no knots the "
                                  "model's disturbance scales"},
                     {"simulations", f.simulations},
+                    {"failed_simulations", f.failed_simulations},
                     {"stop_reason", f.stop_reason},
                     {"relative_margin_at_seed", num(f.start_margin)},
                     {"worst_relative_margin", num(f.worst_margin)},

@@ -37,6 +37,7 @@ struct FalsifyResult {
                              // its disturbance sampled at the knots)
   double worst_margin = 0;   // relative margin of the worst case found
   int simulations = 0;
+  int failed_simulations = 0;  // candidates the solver could not simulate (reported, not scored)
   int first_violation = -1;  // simulations until the first violation; -1: none found
   Scenario worst;            // the worst case, with explicit run.draws
 };
