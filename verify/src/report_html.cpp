@@ -74,8 +74,8 @@ std::string lyapunov_curves_plot(const Report& r, const std::string& scratch) {
   return gnuplot_svg("lyapunov curves", plot.str() + "\n", {{"l", data.str()}}, 900, 420, scratch);
 }
 
-std::string signals_plot(const Report& r, const std::string& scratch) {
-  const SignalTable& t = *r.last_signals;
+std::string signals_plot(const Report& r, const SignalTable& t, const std::string& title,
+                         const std::string& scratch) {
   const Gains& g = r.scenario.controller.gains;
   const int n = r.scenario.dof();
   std::ostringstream data, plot;
@@ -87,8 +87,8 @@ std::string signals_plot(const Report& r, const std::string& scratch) {
     data << '\n';
   }
   const double th = r.scenario.time.t_h, T = r.scenario.time.T;
-  plot << "set multiplot layout 1,2 title 'Errors at the last iteration k = " << r.scenario.iterations - 1
-       << " (seed " << r.last_signals_seed << ") with the bounds of (36) on [t_h, T]'\n"
+  plot << "set multiplot layout 1,2 title '" << title << ": errors at the last iteration k = "
+       << r.scenario.iterations - 1 << " with the bounds of (36) on [t_h, T]'\n"
        << "set grid\nset xlabel 't (s)'\nset key top right\nset xrange [" << th << ":" << T << "]\n"
        << "set ylabel 'q~ (rad)'\nplot ";
   for (int j = 0; j < n; ++j) plot << (j ? ", " : "") << "@s@ u 1:" << 2 + 2 * j << " w l t 'q~_" << j + 1 << "'";
@@ -152,7 +152,12 @@ std::string report_html(const Report& r, const std::string& command_line,
   h << "<h2>Margins against iteration</h2>\n" << bounds_plot(r, scratch) << "\n" << lyapunov_margin_plot(r, scratch)
     << "\n<h2>The Lyapunov functional</h2>\n" << lyapunov_curves_plot(r, scratch)
     << "\n<h2>The draw with the largest position error: seed " << r.last_signals_seed
-    << ", last iteration</h2>\n" << signals_plot(r, scratch) << "\n";
+    << ", last iteration</h2>\n"
+    << signals_plot(r, *r.last_signals, "seed " + std::to_string(r.last_signals_seed), scratch) << "\n";
+  if (r.falsified && r.falsified->worst_signals)
+    h << "<h2>The falsifier's worst case for " << esc(r.falsified->claim) << " (relative margin "
+      << fmt(r.falsified->worst_margin) << ")</h2>\n"
+      << signals_plot(r, *r.falsified->worst_signals, "worst case found by the falsifier", scratch) << "\n";
   std::uint64_t worst_seed = s.seed;  // the draw with the largest position error (36)
   double worst = 0;
   for (const MonteCarloClaim& m : r.monte_carlo)

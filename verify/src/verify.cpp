@@ -272,6 +272,10 @@ FalsifyResult falsify(const Scenario& scenario, const FalsifyOptions& o) {
   res.worst_margin = start_is_worst ? res.start_margin : r.f;
   res.stop_reason = r.stop_reason;
   res.worst = with(start_is_worst ? x0 : r.x);
+  try {
+    res.worst_signals = simulate(res.worst).records.back().signals;  // store = {K - 1}
+  } catch (const SolverError&) {
+  }
   res.worst.store.clear();
   return res;
 }

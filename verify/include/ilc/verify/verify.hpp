@@ -40,6 +40,7 @@ struct FalsifyResult {
   int failed_simulations = 0;  // candidates the solver could not simulate (reported, not scored)
   int first_violation = -1;  // simulations until the first violation; -1: none found
   Scenario worst;            // the worst case, with explicit run.draws
+  std::shared_ptr<const SignalTable> worst_signals;  // its last iteration
 };
 
 // Over the draws, for one claim.
