@@ -62,7 +62,7 @@ RunResult run(const Scenario& s, Scheme scheme) {
   Scenario t = s;
   t.store = {s.iterations - 1};
   validate(t);
-  return run_scheme(t, scheme, draw_uniform(s.dof(), s.iterations, s.seed));
+  return run_scheme(t, scheme, scenario_draws(t));
 }
 
 void peak_times(const char* label, const RunResult& r, int n) {

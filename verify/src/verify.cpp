@@ -115,7 +115,8 @@ Report run(const Scenario& scenario, const Options& o) {
         try {
           Scenario sd = s;
           sd.seed = s.seed + static_cast<std::uint64_t>(d);
-          sd.draws.clear();  // explicit run.draws are draw 0's; the others come from their seeds
+          sd.draws.clear();  // explicit run.draws and shapes are draw 0's; the others use their seeds
+          sd.disturbance_shapes.clear();
           sd.store = {sd.iterations - 1};
           try {
             per_draw[static_cast<size_t>(d)] = check_run(sd, simulate(sd));
@@ -164,7 +165,7 @@ Report run(const Scenario& scenario, const Options& o) {
       if (m.worst_margin >= 0) continue;
       Scenario sd = s;
       sd.seed = m.worst_seed;
-      if (m.worst_seed != s.seed) sd.draws.clear();
+      if (m.worst_seed != s.seed) sd.draws.clear(), sd.disturbance_shapes.clear();
       sd.store = {sd.iterations - 1};
       Scenario fine = refined(sd);
       try {
@@ -184,6 +185,7 @@ Report run(const Scenario& scenario, const Options& o) {
       Scenario sd = s;
       sd.seed = m.worst_seed;
       sd.draws.clear();
+      sd.disturbance_shapes.clear();
       sd.store = {sd.iterations - 1};
       try {
         rep.last_signals = simulate(sd).records.back().signals;
