@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
-#include <mutex>
-#include <thread>
 #include <cmath>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include <thread>
 
 #include "ilc/io/results.hpp"
 #include "ilc/opt/search.hpp"
@@ -35,21 +35,28 @@ std::string classify(double base, double refined) {
   return os.str();
 }
 
+constexpr const char* kRefinedRunFailed = "real (the refined run fails too)";
+
+// Claims 2-5 of s rerun with refined numerics; empty when that run fails.
+std::vector<Claim> refined_claims(const Scenario& s) {
+  Scenario fine = refined(s);
+  fine.store = {fine.iterations - 1};
+  try {
+    return check_run(fine, simulate(fine));
+  } catch (const SolverError&) {
+    return {};
+  }
+}
+
 // Every violated claim of claims 2-5 is rerun once with refined numerics and classified.
 void classify_violations(const Scenario& s, std::vector<Claim>& claims) {
   bool any = false;
   for (const Claim& c : claims) any = any || (!c.holds && c.checked && c.id.rfind("property", 0) != 0);
   if (!any) return;
-  Scenario fine = refined(s);
-  fine.store = {fine.iterations - 1};
-  std::vector<Claim> again;
-  try {
-    again = check_run(fine, simulate(fine));
-  } catch (const SolverError& e) {
-    again = failed_run_claims(e.what());
-  }
+  const std::vector<Claim> again = refined_claims(s);
   for (Claim& c : claims) {
-    if (c.holds || !c.checked) continue;
+    if (c.holds || !c.checked || c.id.rfind("property", 0) == 0) continue;
+    if (again.empty()) c.classification = kRefinedRunFailed;
     for (const Claim& a : again)
       if (a.id == c.id) {
         c.refined_margin = a.margin;
@@ -166,17 +173,13 @@ Report run(const Scenario& scenario, const Options& o) {
       Scenario sd = s;
       sd.seed = m.worst_seed;
       if (m.worst_seed != s.seed) sd.draws.clear(), sd.disturbance_shapes.clear();
-      sd.store = {sd.iterations - 1};
-      Scenario fine = refined(sd);
-      try {
-        for (const Claim& a : check_run(fine, simulate(fine)))
-          if (a.id == m.id) {
-            m.refined_margin = a.margin / a.scale;
-            m.classification = classify(m.worst_margin, m.refined_margin);
-          }
-      } catch (const SolverError&) {
-        m.classification = "real (the refined run fails too)";
-      }
+      const std::vector<Claim> again = refined_claims(sd);
+      if (again.empty()) m.classification = kRefinedRunFailed;
+      for (const Claim& a : again)
+        if (a.id == m.id) {
+          m.refined_margin = a.margin / a.scale;
+          m.classification = classify(m.worst_margin, m.refined_margin);
+        }
     }
   }
   // The page shows the signals of the draw with the largest position error (36).

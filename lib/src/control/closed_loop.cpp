@@ -71,15 +71,10 @@ void ClosedLoop::evaluate(double t, const double* x) {
       rectified_.eval(t, p.qr, p.dqr, p.ddqr);  // (49)-(52)
     }
     prev_->interpolate(t, p.theta_prev, p.d_prev);
-    if (in_.dist_shape) {  // explicit shape: d_j = d_{j,m} w_j(t), w_j linear between knots
-      const Mat& w = *in_.dist_shape;
-      const double x = std::clamp(t / in_.T, 0.0, 1.0) * static_cast<double>(w.cols() - 1);
-      const Eigen::Index i = std::min<Eigen::Index>(static_cast<Eigen::Index>(x), w.cols() - 2);
-      const double a = x - static_cast<double>(i);
-      for (int j = 0; j < n_; ++j) p.dist[j] = dist_.bound[j] * ((1 - a) * w(j, i) + a * w(j, i + 1));
-    } else {
+    if (in_.dist_shape)
+      dist_.eval_shape(t, *in_.dist_shape, in_.T, p.dist);  // an explicit shape, e.g. a falsifier's
+    else
       dist_.eval(t, in_.dist_scale, p.dist);
-    }
     p.t = t;
   }
   p.q = Eigen::Map<const Vec>(x, n_);

@@ -18,6 +18,9 @@ struct DisturbanceModel {
   Vec bound;  // d_{j,m}, the bound (20)-(21) use; at least |amplitude_j|
 
   void eval(double t, const Vec& r, Vec& d) const;
+  // An explicit shape instead of the model: d_j = bound_j w_j(t), w (n x M) linear between M
+  // equally spaced knots on [0, T], values in [-1, 1].
+  void eval_shape(double t, const Mat& w, double T, Vec& d) const;
 };
 
 DisturbanceModel paper_disturbance();
