@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "simulate.hpp"
+#include "tune.hpp"
 #include "verify.hpp"
 
 int main(int argc, char** argv) {
@@ -80,6 +81,41 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   v->add_option("--out", ver.out, "Output folder (default: results/<scenario name>_verify)");
 
+  ilc::app::TuneOptions tun;
+  tun.command_line = sim.command_line;
+  CLI::App* t = app.add_subcommand(
+      "tune",
+      "Search the gains named in the scenario's tuning section (default: the embedded paper\n"
+      "scenario) with NLopt, minimising the final-iteration error of the error-tracking scheme over\n"
+      "common random draws under the scenario's limits; re-check the best point at a tolerance ten\n"
+      "times tighter; compare it with the scenario's gains on held-out draws. Writes history.csv (as\n"
+      "it goes), tuned.yaml, summary.json, convergence.png and tuned_simulation/. Exit codes: 0 tuned\n"
+      "gains within every limit, 1 no evaluated point meets the limits, 2 bad input, 3 could not complete.");
+  t->add_option("scenario", tun.scenario, "Scenario YAML file with a tuning section (default: the embedded paper scenario)")
+      ->check(CLI::ExistingFile);
+  t->add_option("--algorithm", tun.algorithm,
+                "NLopt algorithm, or GLOBAL+LOCAL for a global search then a local polish (default: the\n"
+                "scenario's tuning.algorithm, GN_DIRECT_L+LN_SBPLX); e.g. GN_CRS2_LM, GN_ISRES, LN_BOBYQA, LN_COBYLA");
+  t->add_option("--objective", tun.objective,
+                "tracking: the final-iteration error (tuning.error); bound-ratio: the worst ratio of max|q~| to\n"
+                "phi/alpha and max|dq~| to 2 phi over draws and joints (below 1: Theorem 1's bounds hold)")
+      ->check(CLI::IsMember({"tracking", "bound-ratio"}));
+  t->add_option("--max-evals", tun.max_evals, "Evaluations of the search (default: tuning.max_evals)")
+      ->check(CLI::Range(1, 100000000));
+  t->add_option("--draws", tun.draws,
+                "Training draws, the same for every candidate: seeds S..S+N-1 (default: tuning.draws)")
+      ->check(CLI::Range(1, 100000));
+  t->add_option("--seed", tun.seed,
+                "First seed S (default: the scenario's run.seed); held-out draws use the seeds after the training ones")
+      ->check(CLI::Range(0LL, 9007199254740992LL));
+  t->add_option("--threads", tun.threads, "Threads for a candidate's draws (default: all cores); results do not depend on it")
+      ->check(CLI::Range(0, 256));
+  t->add_option("--out", tun.out, "Output folder (default: results/<scenario name>_tune_<objective>)");
+  t->add_flag("--resume", tun.resume,
+              "Continue an interrupted run in --out: its history.csv evaluations are reused, and the result is\n"
+              "the one the uninterrupted run would have reached (not with a wall-time limit, tuning.max_seconds)");
+  t->add_flag("!--no-plots", tun.plots, "Do not make convergence.png and tuned_simulation/ (gnuplot is then not needed)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -92,5 +128,6 @@ int main(int argc, char** argv) {
   }
   if (s->parsed()) return ilc::app::simulate(sim);
   if (v->parsed()) return ilc::app::verify(ver);
+  if (t->parsed()) return ilc::app::tune(tun);
   return 2;
 }

@@ -105,6 +105,23 @@ int simulate(const SimulateOptions& o) {
       std::printf("  joint %d at k = %d on [t_h, T]: max|q~| = %.3e (bound %.1e), max|dq~| = %.3e (bound %.1e)\n",
                   j + 1, b.k, b.max_abs_q_err[j], width / s.controller.gains.alpha,
                   b.max_abs_dq_err[j], 2 * width);
+    // The scenario's limits (what `ilc tune` constrains), over every iteration of this run.
+    const ArmLimits& L = s.limits;
+    for (int j = 0; j < s.dof(); ++j) {
+      double peak = 0, rate = 0, rms = 0;
+      for (const auto& r : run.records) {
+        peak = std::max(peak, r.max_abs_tau[j]);
+        rate = std::max(rate, r.max_tau_rate[j]);
+        rms = std::max(rms, r.rms_tau[j]);
+      }
+      if (L.torque.size() && peak > L.torque[j])
+        std::printf("  joint %d: peak |tau| %.4g N m exceeds limits.torque %.4g\n", j + 1, peak, L.torque[j]);
+      if (L.torque_rate.size() && rate > L.torque_rate[j])
+        std::printf("  joint %d: torque rate %.4g N m/s exceeds limits.torque_rate %.4g\n", j + 1, rate,
+                    L.torque_rate[j]);
+      if (L.torque_rms.size() && rms > L.torque_rms[j])
+        std::printf("  joint %d: RMS torque %.4g N m exceeds limits.torque_rms %.4g\n", j + 1, rms, L.torque_rms[j]);
+    }
   }
   std::printf("results in %s\n", std::filesystem::absolute(out).string().c_str());
   return 0;

@@ -4,6 +4,7 @@ find_package(Boost 1.74 REQUIRED COMPONENTS unit_test_framework)
 add_subdirectory(unit)
 add_subdirectory(app)
 add_subdirectory(verify)
+add_subdirectory(tuner)
 
 # The installed CMake package works for an outside project (find_package(ilc), ilc::ilc).
 add_test(NAME package.find_package

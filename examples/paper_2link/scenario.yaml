@@ -66,3 +66,31 @@ run:
   iterations: 21          # k = 0..20, the paper's run
   seed: 20190312
   store: [19, 20]         # iterations whose full signals are written (figures 1-14, 16-29)
+
+limits:                   # what the arm can do, over every iteration of every draw: `ilc tune`'s constraints
+  # The paper's own torque level: the peak |tau_j| of its gains over k = 0..20 and the 12 draws
+  # ilc tune uses (seeds 20190312..20190323): 22.92 and 8.17 N m, rounded up. Joint 2's peak is
+  # the first grid point, t = 1 ms: tau_k(0) = 0 in every iteration (nothing is learned at t = 0)
+  # and the torque jumps to about the gravity load within the first millisecond.
+  torque: [23, 8.2]       # N m
+  # max |tau_j(t_i+1) - tau_j(t_i)| / grid_step. Absent: 2 pi 50 Hz x torque (a full-scale 50 Hz
+  # sinusoid, what a servo with a 50 Hz torque bandwidth can follow). The paper run is tuned
+  # with it off; README, "Tuning", reports the run with the default on.
+  torque_rate: off
+  # torque_rms: [..]      # RMS of tau_j over one iteration, N m (motor heating); absent: none
+
+tuning:                   # ilc tune: the searched gains (the rest stay as above), on a log scale
+  parameters:
+    mu:     {lower: 0.5, upper: 500}
+    gamma1: {lower: 0.01, upper: 1000}
+    gamma2: {lower: 0.01, upper: 1000}
+    alpha:  {lower: 0.5, upper: 50}
+    phi:    {lower: 1.0e-6, upper: 0.01}
+  objective: tracking     # tracking | bound-ratio (max(max|q~|/(phi/alpha), max|dq~|/(2 phi)), worst draw and joint)
+  error: {measure: max, joints: worst, velocity_weight: 0}   # max_j max_{[t_h,T]} |q~_j| at the final iteration
+  aggregate: mean         # over the draws: mean | worst | quantile (with quantile: p)
+  draws: 4                # training draws: seeds run.seed .. run.seed+3, the same for every candidate
+  holdout_draws: 8        # never seen by the search: the seeds after the training ones
+  algorithm: GN_DIRECT_L+LN_SBPLX
+  max_evals: 300
+  candidate_seconds: 60   # wall-time cap of one candidate (all its draws); beyond it, a failed point

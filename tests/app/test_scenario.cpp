@@ -197,7 +197,8 @@ BOOST_AUTO_TEST_CASE(yaml_writer_round_trip_is_exact) {
   for (size_t k = 0; k < s.draws.size(); ++k) BOOST_TEST((back.draws[k] == s.draws[k]));
   // Everything else: written again, the text is the same.
   BOOST_TEST(scenario_to_yaml(back) == scenario_to_yaml(s));
-  BOOST_TEST(scenario_to_yaml(paper_scenario()).find("draws") == std::string::npos);
+  BOOST_TEST(parse_scenario(scenario_to_yaml(paper_scenario()), "paper").draws.empty());  // none written
+  BOOST_TEST(scenario_to_yaml(paper_scenario()).find("\n  draws:\n") == std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(explicit_draws_are_validated_and_used) {

@@ -373,4 +373,17 @@ std::string gnuplot_svg(const std::string& title, const std::string& body,
   return start == std::string::npos ? out : out.substr(start);
 }
 
+void gnuplot_png(const std::string& png, const std::string& body,
+                 const std::vector<std::pair<std::string, std::string>>& data, int width, int height) {
+  TempFiles tmp;
+  std::string script_body = body;
+  for (const auto& [name, content] : data) {
+    const std::string path = tmp.add(temporary_path_for(png + "." + name + ".dat"));
+    std::ofstream(path) << content;
+    for (size_t at; (at = script_body.find("@" + name + "@")) != std::string::npos;)
+      script_body.replace(at, name.size() + 2, gp_quote(path));
+  }
+  run_gnuplot(png, script_body + "\n", width, height, tmp);
+}
+
 }  // namespace ilc

@@ -83,7 +83,8 @@ std::string iterations_csv(const std::vector<RunResult>& runs, int n) {
   for (const char* c : {"max_abs_q_err_", "max_abs_dq_err_", "max_abs_tau_"})
     for (int j = 1; j <= n; ++j) os += "," + std::string(c) + std::to_string(j);
   os += ",steps,rhs_evals";
-  for (int j = 1; j <= n; ++j) os += ",max_abs_s_" + std::to_string(j);
+  for (const char* c : {"max_abs_s_", "rms_q_err_", "rms_dq_err_", "rms_tau_", "max_tau_rate_"})
+    for (int j = 1; j <= n; ++j) os += "," + std::string(c) + std::to_string(j);
   os += ",max_abs_theta,max_dhat,ise_q,err_test_fails,nonlin_iters,nonlin_conv_fails,"
         "jac_evals,rhs_evals_jac,wall_seconds\n";
   auto num = [&](auto v) {
@@ -98,7 +99,8 @@ std::string iterations_csv(const std::vector<RunResult>& runs, int n) {
         for (int j = 0; j < n; ++j) num((*v)[j]);
       num(r.stats.steps);
       num(r.stats.rhs_evals);
-      for (int j = 0; j < n; ++j) num(r.max_abs_s[j]);
+      for (const Vec* v : {&r.max_abs_s, &r.rms_q_err, &r.rms_dq_err, &r.rms_tau, &r.max_tau_rate})
+        for (int j = 0; j < n; ++j) num((*v)[j]);
       num(r.max_abs_theta);
       num(r.max_dhat);
       num(r.ise_q);

@@ -50,6 +50,7 @@ struct CvodesPlant::Impl {
   OdeSystem* sys = nullptr;
   std::string last_message;     // CVODES's own explanation of the last error
   std::exception_ptr pending;   // thrown by a callback; rethrown once CVODES has returned
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 
   void check(int flag, const char* call, double t = 0.0) {
     if (flag >= 0) return;
@@ -173,6 +174,10 @@ void CvodesPlant::integrate(OdeSystem& sys, const double* x0, const std::vector<
                         " steps and reached only t = " + std::to_string(t) + " of " +
                         std::to_string(tend) + " (too much work: raise max_steps or loosen rtol)");
     d.check(CVode(mem, tend, d.y.get(), &t, CV_ONE_STEP), "CVode", t);
+    if (d.deadline != std::chrono::steady_clock::time_point::max() &&
+        std::chrono::steady_clock::now() > d.deadline)
+      throw SolverError("wall-time cap exceeded at t = " + std::to_string(t) + " of " +
+                        std::to_string(tend));
     // Every grid point this step passed lies in [t - hlast, t], where dense output is valid.
     while (next < n && grid[static_cast<size_t>(next)] <= t) {
       const double ti = grid[static_cast<size_t>(next)];
@@ -183,6 +188,10 @@ void CvodesPlant::integrate(OdeSystem& sys, const double* x0, const std::vector<
       ++next;
     }
   }
+}
+
+void CvodesPlant::set_deadline(std::chrono::steady_clock::time_point deadline) {
+  impl_->deadline = deadline;
 }
 
 SolverStats CvodesPlant::stats() const {

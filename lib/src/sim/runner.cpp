@@ -37,6 +37,7 @@ SchemeRunner::SchemeRunner(const Scenario& s, Scheme scheme, const RunOptions& o
   for (int i = 0; i <= N; ++i) grid_[static_cast<size_t>(i)] = s.time.T * i / N;
   prev_ = LearnedSignals(s.time.T, N, model_->num_params(), model_->dof());  // thetahat_{-1} = 0
   next_ = prev_;
+  plant_.set_deadline(options.deadline);
 }
 
 IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_signals) {
@@ -62,6 +63,12 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
   rec.max_abs_dq_err.setZero(n);
   rec.max_abs_s.setZero(n);
   rec.max_abs_tau.setZero(n);
+  rec.rms_q_err.setZero(n);
+  rec.rms_dq_err.setZero(n);
+  rec.rms_tau.setZero(n);
+  rec.max_tau_rate.setZero(n);
+  Vec tau_prev = Vec::Zero(n);
+  int rows_th = 0;  // grid points in [t_h, T]
   const int rows = static_cast<int>(grid_.size());
   if (opt_.keep_lyapunov) rec.lyapunov.resize(rows, 6);
   Eigen::SelfAdjointEigenSolver<Mat> eig(n);
@@ -72,6 +79,7 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
     sig->data.resize(rows, static_cast<Eigen::Index>(sig->columns.size()));
   }
   const double t_h = s_.time.t_h;
+  double t_prev = 0.0;
 
   std::vector<double> x0(static_cast<size_t>(2 * n));
   std::copy(rec.q0.data(), rec.q0.data() + n, x0.begin());
@@ -92,11 +100,20 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
     rec.J = std::max(rec.J, p.s_phi.norm());
     rec.max_abs_s = rec.max_abs_s.cwiseMax(p.s.cwiseAbs());
     rec.max_abs_tau = rec.max_abs_tau.cwiseMax(p.tau.cwiseAbs());
+    rec.rms_tau += p.tau.cwiseAbs2();
+    if (i > 0) rec.max_tau_rate = rec.max_tau_rate.cwiseMax((p.tau - tau_prev).cwiseAbs() / (t - t_prev));
+    tau_prev = p.tau;
+    t_prev = t;
     rec.max_abs_theta = std::max(rec.max_abs_theta, p.theta.cwiseAbs().maxCoeff());
     rec.max_dhat = std::max(rec.max_dhat, p.dhat.maxCoeff());
     if (t >= t_h) {
       rec.max_abs_q_err = rec.max_abs_q_err.cwiseMax((p.q - p.qd).cwiseAbs());
       rec.max_abs_dq_err = rec.max_abs_dq_err.cwiseMax((p.dq - p.dqd).cwiseAbs());
+      rec.rms_q_err += (p.q - p.qd).cwiseAbs2();
+      rec.rms_dq_err += (p.dq - p.dqd).cwiseAbs2();
+      rec.max_norm_q_err = std::max(rec.max_norm_q_err, (p.q - p.qd).norm());
+      rec.max_norm_dq_err = std::max(rec.max_norm_dq_err, (p.dq - p.dqd).norm());
+      ++rows_th;
     }
     if (opt_.keep_lyapunov) {
       rec.lyapunov(i, 0) = loop_.lyapunov_v();
@@ -130,6 +147,9 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
     }
   }, opt_.keep_lyapunov);
   std::swap(prev_, next_);
+  rec.rms_tau = (rec.rms_tau / rows).cwiseSqrt();
+  rec.rms_q_err = (rec.rms_q_err / std::max(rows_th, 1)).cwiseSqrt();
+  rec.rms_dq_err = (rec.rms_dq_err / std::max(rows_th, 1)).cwiseSqrt();
   rec.stats = plant_.stats();
   rec.signals = sig;
   rec.wall_seconds =

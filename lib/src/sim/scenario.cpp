@@ -35,7 +35,52 @@ void each_finite(const std::string& field, const Vec& v, int n) {
   for (Eigen::Index i = 0; i < v.size(); ++i) finite(field + "[" + std::to_string(i) + "]", v[i]);
 }
 
+void validate_limits_and_tuning(const Scenario& s) {
+  const int n = s.dof();
+  const ArmLimits& L = s.limits;
+  for (const auto& [field, v] : {std::pair{"limits.torque", &L.torque}, {"limits.torque_rate", &L.torque_rate},
+                                 {"limits.torque_rms", &L.torque_rms}}) {
+    if (v->size() == 0) continue;
+    length(field, v->size(), n);
+    for (Eigen::Index j = 0; j < n; ++j) positive(std::string(field) + "[" + std::to_string(j) + "]", (*v)[j]);
+  }
+  const TuningSpec& T = s.tuning;
+  for (size_t i = 0; i < T.parameters.size(); ++i) {
+    const TunedParameter& p = T.parameters[i];
+    const std::string f = "tuning.parameters." + p.name;
+    if (!is_tunable_gain(p.name))
+      throw InputError("scenario: " + f + ": unknown parameter (tunable: mu, gamma1, gamma2, alpha, phi)");
+    for (size_t j = 0; j < i; ++j)
+      if (T.parameters[j].name == p.name) throw InputError("scenario: " + f + ": given twice");
+    finite(f + ".lower", p.lower);
+    finite(f + ".upper", p.upper);
+    if (!(p.lower > 0)) fail(f + ".lower", p.lower, "must be > 0: the gains are positive");
+    if (!(p.lower < p.upper)) fail(f + ".lower", p.lower, "must be < " + f + ".upper");
+  }
+  if (T.parameters.empty()) return;
+  non_negative("tuning.error.velocity_weight", T.velocity_weight);
+  finite("tuning.quantile", T.quantile);
+  if (!(T.quantile > 0 && T.quantile <= 1)) fail("tuning.quantile", T.quantile, "must be in (0, 1]");
+  if (T.draws < 1) fail("tuning.draws", T.draws, "must be >= 1");
+  if (T.holdout_draws < 0) fail("tuning.holdout_draws", T.holdout_draws, "must be >= 0");
+  if (T.max_evals < 1) fail("tuning.max_evals", T.max_evals, "must be >= 1");
+  non_negative("tuning.max_seconds", T.max_seconds);
+  positive("tuning.candidate_seconds", T.candidate_seconds);
+  finite("tuning.local_fraction", T.local_fraction);
+  if (!(T.local_fraction > 0 && T.local_fraction < 1))
+    fail("tuning.local_fraction", T.local_fraction, "must be in (0, 1)");
+  if (T.algorithm.empty()) throw InputError("scenario: tuning.algorithm: must name an NLopt algorithm");
+}
+
 }  // namespace
+
+bool is_tunable_gain(const std::string& name) {
+  return name == "mu" || name == "gamma1" || name == "gamma2" || name == "alpha" || name == "phi";
+}
+
+std::string to_string(TuningObjective o) {
+  return o == TuningObjective::kTracking ? "tracking" : "bound-ratio";
+}
 
 int TimeSpec::num_intervals() const { return static_cast<int>(std::llround(T / grid_step)); }
 
@@ -175,6 +220,7 @@ void validate(const Scenario& s) {
   if (bytes > kMaxSignalBytes)
     fail("run.store", static_cast<double>(stored_iterations(s).size()),
          "stored iterations at this grid would need more than 4 GiB");
+  validate_limits_and_tuning(s);
   if (s.name.empty() || s.name.find_first_not_of(
                             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") !=
                             std::string::npos ||

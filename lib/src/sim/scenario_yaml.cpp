@@ -168,6 +168,67 @@ void parse_disturbance(const Field& f, DisturbanceModel& D) {
 
 }  // namespace
 
+void parse_limits(const Field& f, ArmLimits& L) {
+  f.map_with({"torque", "torque_rate", "torque_rms"});
+  if (f.has("torque")) L.torque = f.at("torque").vec();
+  const bool rate_off = f.has("torque_rate") && f.at("torque_rate").node.IsScalar() &&
+                        f.at("torque_rate").str() == "off";
+  if (f.has("torque_rate") && !rate_off)
+    L.torque_rate = f.at("torque_rate").vec();
+  else if (!rate_off && L.torque.size() > 0)
+    L.torque_rate = 2 * M_PI * ArmLimits::kDefaultRateBandwidthHz * L.torque;
+  if (f.has("torque_rms")) L.torque_rms = f.at("torque_rms").vec();
+}
+
+void parse_tuning(const Field& f, TuningSpec& T) {
+  f.map_with({"parameters", "objective", "error", "aggregate", "quantile", "draws", "holdout_draws",
+              "algorithm", "max_evals", "max_seconds", "candidate_seconds", "local_fraction"});
+  const Field ps = f.at("parameters");
+  ps.map_with({"mu", "gamma1", "gamma2", "alpha", "phi"});
+  if (ps.node.size() == 0) ps.fail("must name at least one of mu, gamma1, gamma2, alpha, phi");
+  for (const auto& kv : ps.node) {
+    const std::string name = kv.first.as<std::string>();
+    const Field p = ps.at(name);
+    p.map_with({"lower", "upper", "scale"});
+    TunedParameter t;
+    t.name = name;
+    t.lower = p.at("lower").num();
+    t.upper = p.at("upper").num();
+    if (p.has("scale")) t.log_scale = p.at("scale").choice({"log", "linear"}) == "log";
+    if (t.log_scale && !(t.lower > 0))
+      p.at("lower").fail_value(p.at("lower").str(), "must be > 0 on a log scale");
+    if (!(t.lower <= t.upper))
+      p.at("lower").fail_value(p.at("lower").str(), "must be <= upper (" + p.at("upper").str() + ")");
+    T.parameters.push_back(t);
+  }
+  if (f.has("objective"))
+    T.objective = f.at("objective").choice({"tracking", "bound-ratio"}) == "tracking"
+                      ? TuningObjective::kTracking
+                      : TuningObjective::kBoundRatio;
+  if (f.has("error")) {
+    const Field e = f.at("error");
+    e.map_with({"measure", "joints", "velocity_weight"});
+    if (e.has("measure"))
+      T.measure = e.at("measure").choice({"max", "rms"}) == "max" ? ErrorMeasure::kMax : ErrorMeasure::kRms;
+    if (e.has("joints"))
+      T.joints = e.at("joints").choice({"worst", "euclidean"}) == "worst" ? JointCombination::kWorst
+                                                                          : JointCombination::kEuclidean;
+    if (e.has("velocity_weight")) T.velocity_weight = e.at("velocity_weight").num();
+  }
+  if (f.has("aggregate")) {
+    const std::string a = f.at("aggregate").choice({"mean", "worst", "quantile"});
+    T.aggregate = a == "mean" ? DrawAggregate::kMean : a == "worst" ? DrawAggregate::kWorst : DrawAggregate::kQuantile;
+  }
+  if (f.has("quantile")) T.quantile = f.at("quantile").num();
+  if (f.has("draws")) T.draws = static_cast<int>(f.at("draws").integer(1, 100000));
+  if (f.has("holdout_draws")) T.holdout_draws = static_cast<int>(f.at("holdout_draws").integer(0, 100000));
+  if (f.has("algorithm")) T.algorithm = f.at("algorithm").str();
+  if (f.has("max_evals")) T.max_evals = static_cast<int>(f.at("max_evals").integer(1, 100000000L));
+  if (f.has("max_seconds")) T.max_seconds = f.at("max_seconds").num();
+  if (f.has("candidate_seconds")) T.candidate_seconds = f.at("candidate_seconds").num();
+  if (f.has("local_fraction")) T.local_fraction = f.at("local_fraction").num();
+}
+
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source) {
   YAML::Node root;
   try {
@@ -178,7 +239,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   try {
     const Field top{root, ""};
     top.map_with({"name", "arm", "references", "initial_state", "disturbance", "controller",
-                  "time", "solver", "run"});
+                  "time", "solver", "run", "limits", "tuning"});
     Scenario s;
     if (top.has("name")) s.name = top.at("name").str();
 
@@ -276,6 +337,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
         s.disturbance_shapes.push_back(w);
       }
     }
+    if (top.has("limits")) parse_limits(top.at("limits"), s.limits);
+    if (top.has("tuning")) parse_tuning(top.at("tuning"), s.tuning);
     validate(s);
     return s;
   } catch (const InputError& e) {
@@ -394,6 +457,39 @@ std::string scenario_to_yaml(const Scenario& s, const std::string& comment) {
     YAML::Node it(YAML::NodeType::Sequence);
     for (Eigen::Index j = 0; j < w.rows(); ++j) it.push_back(seq(w.row(j).transpose()));
     r["run"]["disturbance_shapes"].push_back(it);
+  }
+  const ArmLimits& L = s.limits;
+  if (L.torque.size()) r["limits"]["torque"] = seq(L.torque);
+  if (L.torque_rate.size())
+    r["limits"]["torque_rate"] = seq(L.torque_rate);
+  else if (L.torque.size())
+    r["limits"]["torque_rate"] = "off";  // absent would mean the default
+  if (L.torque_rms.size()) r["limits"]["torque_rms"] = seq(L.torque_rms);
+  const TuningSpec& T = s.tuning;
+  if (!T.parameters.empty()) {
+    YAML::Node t = r["tuning"];
+    for (const TunedParameter& p : T.parameters) {
+      YAML::Node x;
+      x.SetStyle(YAML::EmitterStyle::Flow);
+      x["lower"] = p.lower;
+      x["upper"] = p.upper;
+      x["scale"] = p.log_scale ? "log" : "linear";
+      t["parameters"][p.name] = x;
+    }
+    t["objective"] = to_string(T.objective);
+    t["error"]["measure"] = T.measure == ErrorMeasure::kMax ? "max" : "rms";
+    t["error"]["joints"] = T.joints == JointCombination::kWorst ? "worst" : "euclidean";
+    t["error"]["velocity_weight"] = T.velocity_weight;
+    const char* agg[] = {"mean", "worst", "quantile"};
+    t["aggregate"] = agg[static_cast<int>(T.aggregate)];
+    t["quantile"] = T.quantile;
+    t["draws"] = T.draws;
+    t["holdout_draws"] = T.holdout_draws;
+    t["algorithm"] = T.algorithm;
+    t["max_evals"] = T.max_evals;
+    t["max_seconds"] = T.max_seconds;
+    t["candidate_seconds"] = T.candidate_seconds;
+    t["local_fraction"] = T.local_fraction;
   }
   YAML::Emitter out;
   out.SetDoublePrecision(17);  // every double reads back to the same value

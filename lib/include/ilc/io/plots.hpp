@@ -20,6 +20,11 @@ std::string gnuplot_svg(const std::string& title, const std::string& body,
                         const std::vector<std::pair<std::string, std::string>>& data, int width,
                         int height, const std::string& scratch_dir);
 
+// One plot as a PNG file written atomically; `body` and `data` as for gnuplot_svg, the data
+// files written next to `png` and removed afterwards.
+void gnuplot_png(const std::string& png, const std::string& body,
+                 const std::vector<std::pair<std::string, std::string>>& data, int width, int height);
+
 // Writes the plots into dir (existing), each PNG atomically; returns the paths written.
 // Throws std::runtime_error naming the plot when gnuplot fails.
 std::vector<std::string> write_plots(const std::string& dir, const Scenario& s,

@@ -4,6 +4,7 @@
 // code is checked and turned into a SolverError naming the call, the flag and the time.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <vector>
@@ -47,6 +48,10 @@ class CvodesPlant {
                  const Sampler& sample, bool quad_every_point = true);
 
   SolverStats stats() const;  // of the last integrate()
+
+  // A wall-clock deadline: integrate() throws SolverError once a step ends after it (a tuner's
+  // cap on one candidate). Default: none.
+  void set_deadline(std::chrono::steady_clock::time_point deadline);
 
  private:
   struct Impl;

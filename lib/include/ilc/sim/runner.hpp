@@ -2,6 +2,7 @@
 // draws of k); run_scheme loops it for k = 0..K-1.
 #pragma once
 
+#include <chrono>
 #include <functional>
 #include <memory>
 #include <string>
@@ -30,6 +31,11 @@ struct IterationRecord {
   Vec max_abs_q_err, max_abs_dq_err;  // per joint, max |q~|, |dq~| on [t_h, T]
   Vec max_abs_s;                   // per joint, max |s| on [0, T] (claim (35))
   Vec max_abs_tau;                 // per joint, max |tau| on [0, T]
+  Vec rms_q_err, rms_dq_err;       // per joint, RMS of q~, dq~ over the grid points in [t_h, T]
+  double max_norm_q_err = 0.0;     // max ||q~(t)|| (Euclidean) on [t_h, T]
+  double max_norm_dq_err = 0.0;    // max ||dq~(t)|| on [t_h, T]
+  Vec rms_tau;                     // per joint, RMS of tau over the grid points in [0, T]
+  Vec max_tau_rate;                // per joint, max |tau(t_i+1) - tau(t_i)| / grid step (N m/s)
   double max_abs_theta = 0.0;      // max_{t,i} |theta_k,i(t)|
   double max_dhat = 0.0;           // max_{t,j} dhat_{j,k}(t)
   double ise_q = 0.0;              // int_0^T |q~|^2 dt (CVODES quadrature; NaN when off)
@@ -51,6 +57,9 @@ struct RunOptions {
   // Keep the Lyapunov pieces of every grid point in each record (IterationRecord::lyapunov):
   // 32 bytes per grid point and iteration, which the verifier needs and nothing else does.
   bool keep_lyapunov = false;
+  // Wall-clock deadline of the whole run: a later step throws SolverError (a tuner's cap on one
+  // candidate, whose extreme gains can make CVODES crawl). Default: none.
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
 };
 
 // Runs the iterations of one scheme, keeping the learned signals between them.

@@ -12,6 +12,7 @@
 #include "ilc/model/planar_2link.hpp"
 #include "ilc/plant/cvodes_plant.hpp"
 #include "ilc/plant/disturbance.hpp"
+#include "ilc/sim/tuning_spec.hpp"
 #include "ilc/trajectory/reference.hpp"
 
 namespace ilc {
@@ -57,6 +58,8 @@ struct Scenario {
   // linear between M equally spaced knots on [0, T] with values in [-1, 1], so |d_j| <= d_{j,m}.
   // They replace the disturbance model (and its draws) in those iterations. Empty: the model.
   std::vector<Mat> disturbance_shapes;
+  ArmLimits limits;    // the tuner's constraints; also reported by `ilc simulate`
+  TuningSpec tuning;   // what `ilc tune` searches; ignored by the other commands
 
   int dof() const;
 };

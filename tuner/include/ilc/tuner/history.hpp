@@ -1,0 +1,47 @@
+// history.csv: one row per evaluation of the tuner, appended and flushed as the run goes, in
+// shortest round-trip decimals, so that --resume replays the interrupted run bit for bit.
+#pragma once
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "ilc/tuner/candidate.hpp"
+
+namespace ilc::tuner {
+
+struct HistoryRow {
+  int eval = 0;          // 1, 2, ... over the whole run
+  std::string stage;     // start, global, local, check, polish, holdout-start, holdout-tuned
+  double rtol = 0.0, atol = 0.0;
+  Vec x;                 // the searched gains, in tuning.parameters order
+  double search_value = 0.0;  // what the search minimised: log10(objective), penalised if infeasible
+  CandidateResult result;
+};
+
+// The header for n joints and these parameter names.
+std::string history_header(const std::vector<std::string>& parameters, int n);
+std::string history_line(const HistoryRow& r);
+
+// Reads the complete rows of a history file written with this header; a last line cut short
+// by an interruption is dropped (and counted in `dropped_partial`). A row that does not parse
+// is an InputError naming the row and column.
+std::vector<HistoryRow> read_history(const std::string& path, const std::vector<std::string>& parameters,
+                                     int n, bool& dropped_partial);
+
+// Appends rows, flushing each, so an interrupted run loses at most the row being written.
+class HistoryWriter {
+ public:
+  // Opens path for appending; with `fresh`, creates it with the header (truncating).
+  HistoryWriter(const std::string& path, const std::string& header, bool fresh, long keep_bytes = -1);
+  ~HistoryWriter();
+  HistoryWriter(const HistoryWriter&) = delete;
+  HistoryWriter& operator=(const HistoryWriter&) = delete;
+  void append(const HistoryRow& r);
+
+ private:
+  std::FILE* f_ = nullptr;
+  std::string path_;
+};
+
+}  // namespace ilc::tuner

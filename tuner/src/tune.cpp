@@ -1,0 +1,442 @@
+#include "ilc/tuner/tune.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "ilc/io/atomic_file.hpp"
+#include "ilc/io/csv.hpp"
+#include "ilc/io/plots.hpp"
+#include "ilc/io/results.hpp"
+#include "ilc/opt/search.hpp"
+#include "ilc/sim/scenario_yaml.hpp"
+#include "ilc/tuner/history.hpp"
+
+namespace ilc::tuner {
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+std::string num_text(double v) {
+  std::string s;
+  append_number(s, v);
+  return s;
+}
+
+std::string short_num(double v) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.4g", v);
+  return b;
+}
+
+std::vector<std::string> parameter_names(const Scenario& s) {
+  std::vector<std::string> p;
+  for (const auto& t : s.tuning.parameters) p.push_back(t.name);
+  return p;
+}
+
+// What the search sees: log10 of the objective (the errors span decades), the limits as
+// constraints; a failed candidate has a non-finite f.
+opt::Evaluation as_search(const Scenario& s, const CandidateResult& r) {
+  opt::Evaluation e;
+  e.f = r.status == CandidateResult::Status::kFailed ? std::nan("")
+                                                      : std::log10(std::max(r.objective, 1e-300));
+  e.g = constraints(s.limits, r);
+  return e;
+}
+
+constexpr double kInfeasibleBase = 1e3;  // log10 of any objective is far below
+
+// Every evaluation of the run goes through here, numbered: replayed from history.csv on
+// --resume (checked to be the same point), reused when the same point was already evaluated
+// at the same tolerance and draws, else simulated; each is appended to history.csv.
+class Evaluator {
+ public:
+  Evaluator(const Scenario& s, const TuneOptions& o, std::vector<HistoryRow> replay,
+            HistoryWriter& writer, TuneResult& res)
+      : s_(s), o_(o), replay_(std::move(replay)), writer_(writer), res_(res), start_(Clock::now()) {}
+
+  std::string stage = "start";
+
+  CandidateResult operator()(const Scenario& sc, const Vec& x, const DrawSet& set, double* search_value) {
+    HistoryRow row;
+    row.eval = ++count_;
+    row.stage = stage;
+    row.rtol = sc.solver.rtol;
+    row.atol = sc.solver.atol;
+    row.x = x;
+    std::string key = num_text(row.rtol) + "," + num_text(row.atol) + "," + std::to_string(set.first_seed) +
+                      "," + std::to_string(set.count) + (set.scenario_draws_first ? "s" : "h");
+    for (Eigen::Index i = 0; i < x.size(); ++i) key += "," + num_text(x[i]);
+    const size_t r = static_cast<size_t>(count_ - 1);
+    const auto seen = memo_.find(key);
+    CandidateResult result;
+    if (r < replay_.size()) {
+      const HistoryRow& h = replay_[r];
+      if (h.stage != row.stage || h.rtol != row.rtol || h.atol != row.atol || h.x != row.x)
+        throw InputError("--resume: evaluation " + std::to_string(count_) + " of history.csv (stage " + h.stage +
+                         ") is not the point this run evaluates (stage " + row.stage +
+                         "): the interrupted run was made with another setup or stopped on wall time");
+      ++replayed_;
+    }
+    if (seen != memo_.end()) {  // the same point, tolerance and draws: the same result
+      result = seen->second.second;
+      row.result = result;
+      row.result.wall_seconds = 0.0;
+      row.result.reason = "repeat of evaluation " + std::to_string(seen->second.first);
+      ++res_.reused;
+    } else {
+      result = r < replay_.size() ? replay_[r].result : evaluate_candidate(sc, set, o_.threads);
+      row.result = result;
+      if (r >= replay_.size()) {
+        ++simulated_;
+        sim_seconds_ += result.wall_seconds;
+      }
+      memo_.emplace(key, std::make_pair(count_, result));
+    }
+    row.search_value = opt::penalized(as_search(s_, result), kInfeasibleBase);
+    if (r >= replay_.size()) writer_.append(row);
+    if (search_value) *search_value = row.search_value;
+    ++res_.evaluations;
+    if (row.result.status == CandidateResult::Status::kFailed) ++res_.failed;
+    if (row.result.status == CandidateResult::Status::kInfeasible) ++res_.infeasible;
+    if (stage == "start" || stage == "global" || stage == "local") {
+      ++res_.search_evaluations;
+      if (row.search_value < best_) best_ = row.search_value;
+      res_.best_so_far.emplace_back(count_, best_);
+    }
+    report(row);
+    return result;
+  }
+
+  int simulated() const { return simulated_; }
+  int replayed() const { return replayed_; }
+
+ private:
+  void report(const HistoryRow& row) {
+    if (!o_.progress) return;
+    const double el = std::chrono::duration<double>(Clock::now() - start_).count();
+    const bool tty = isatty(fileno(stderr));
+    if (!tty && el - last_line_ < 5.0 && row.stage == last_stage_) return;
+    last_line_ = el;
+    last_stage_ = row.stage;
+    const int budget = s_.tuning.max_evals + 1;
+    const int left = std::max(0, budget - res_.search_evaluations);
+    const double per = simulated_ > 0 ? sim_seconds_ / simulated_ : 0.0;
+    std::string best = best_ < kInfeasibleBase ? short_num(std::pow(10.0, best_)) : "none feasible yet";
+    std::fprintf(stderr, "%silc tune: evaluation %d (%s, search %d of %d), best %s, elapsed %.0f s, remaining ~%.0f s%s",
+                 tty ? "\r" : "", row.eval, row.stage.c_str(), res_.search_evaluations, budget, best.c_str(), el,
+                 left * per, tty ? "   " : "\n");
+    std::fflush(stderr);
+  }
+
+  const Scenario& s_;
+  const TuneOptions& o_;
+  std::vector<HistoryRow> replay_;
+  HistoryWriter& writer_;
+  TuneResult& res_;
+  Clock::time_point start_;
+  std::map<std::string, std::pair<int, CandidateResult>> memo_;  // key -> (first evaluation, result)
+  int count_ = 0, simulated_ = 0, replayed_ = 0;
+  double sim_seconds_ = 0.0, best_ = HUGE_VAL, last_line_ = -1e9;
+  std::string last_stage_;
+};
+
+Scenario with_tolerance(const Scenario& s, double rtol, double atol) {
+  Scenario c = s;
+  c.solver.rtol = rtol;
+  c.solver.atol = atol;
+  return c;
+}
+
+void prepare_folder(const std::string& out, const std::string& setup, bool resume, bool& fresh) {
+  const fs::path dir(out);
+  std::error_code ec;
+  fresh = true;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) throw InputError("--out " + out + ": exists and is not a folder");
+    if (fs::exists(dir / "history.csv", ec)) {
+      if (!resume)
+        throw InputError("--out " + out + ": holds an earlier tuning run (history.csv): pass --resume to "
+                         "continue it, or choose another folder");
+      std::ifstream in(dir / "setup.yaml");
+      std::stringstream ss;
+      ss << in.rdbuf();
+      if (ss.str() != setup)
+        throw InputError("--resume: the scenario or options differ from those of the run in " + out +
+                         " (its setup.yaml): resume with the same ones, or choose another folder");
+      fresh = false;
+    } else if (!fs::is_empty(dir, ec)) {
+      throw InputError("--out " + out + ": exists and is not a tuning folder (no history.csv): choose another");
+    }
+  } else {
+    fs::create_directories(dir, ec);
+    if (ec) throw InputError("--out " + out + ": cannot create: " + ec.message());
+  }
+  if (fresh) write_file_atomic((dir / "setup.yaml").string(), setup);
+}
+
+std::string local_algorithm(const std::string& a) {
+  const auto plus = a.find('+');
+  if (plus != std::string::npos) return a.substr(plus + 1);
+  return a[0] == 'L' ? a : "LN_SBPLX";
+}
+
+nlohmann::json result_json(const CandidateResult& r) {
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  auto vec = [&](const Vec& v) {
+    nlohmann::json a = nlohmann::json::array();
+    for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(num(v[i]));
+    return a;
+  };
+  nlohmann::json per = nlohmann::json::array();
+  for (double v : r.per_draw) per.push_back(num(v));
+  return {{"status", to_string(r.status)}, {"reason", r.reason}, {"objective", num(r.objective)},
+          {"per_draw", per}, {"peak_torque", vec(r.peak_torque)}, {"torque_rate", vec(r.torque_rate)},
+          {"torque_rms", vec(r.torque_rms)}};
+}
+
+std::string summary_json(const Scenario& s, const TuneResult& r, const TuneOptions& o, const DrawSet& train,
+                         const DrawSet& hold) {
+  using json = nlohmann::json;
+  auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
+  json gains = json::object(), start = json::object(), at_bound = json::array();
+  for (size_t i = 0; i < s.tuning.parameters.size(); ++i) {
+    const auto& p = s.tuning.parameters[i];
+    const double b = r.best_x[static_cast<Eigen::Index>(i)];
+    gains[p.name] = b;
+    start[p.name] = r.start_x[static_cast<Eigen::Index>(i)];
+    if (std::abs(b - p.lower) <= 1e-6 * p.lower || std::abs(b - p.upper) <= 1e-6 * p.upper) at_bound.push_back(p.name);
+  }
+  json checks = json::array();
+  for (const auto& c : r.checks)
+    checks.push_back({{"rtol", c.rtol}, {"rtol_check", c.rtol_check}, {"objective", num(c.objective)},
+                      {"objective_check", num(c.objective_check)}, {"change", num(c.change)},
+                      {"passed", c.passed}});
+  json limits = json::object();
+  auto vec = [&](const Vec& v) {
+    json a = json::array();
+    for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v[i]);
+    return a;
+  };
+  if (s.limits.torque.size()) limits["torque"] = vec(s.limits.torque);
+  if (s.limits.torque_rate.size()) limits["torque_rate"] = vec(s.limits.torque_rate);
+  if (s.limits.torque_rms.size()) limits["torque_rms"] = vec(s.limits.torque_rms);
+  const Gains& g = r.tuned.controller.gains;
+  json j = {
+      {"tool", "ilc tune"},
+      {"command_line", o.command_line},
+      {"objective", to_string(s.tuning.objective)},
+      {"algorithm", s.tuning.algorithm},
+      {"seed", s.seed},
+      {"training_draws", {{"first_seed", train.first_seed}, {"count", train.count}}},
+      {"holdout_draws", {{"first_seed", hold.first_seed}, {"count", hold.count}}},
+      {"best_gains", gains},
+      {"start_gains", start},
+      {"gains_at_a_bound", at_bound},
+      {"feasible", r.feasible},
+      {"training", {{"start", result_json(r.start)}, {"tuned", result_json(r.best)},
+                    {"factor", num(r.start.objective / r.best.objective)}}},
+      {"limits", limits},
+      {"tolerance_checks", checks},
+      {"final_rtol", r.tuned.solver.rtol},
+      {"final_atol", r.tuned.solver.atol},
+      {"evaluations", {{"search", r.search_evaluations}, {"total", r.evaluations}, {"failed", r.failed},
+                       {"infeasible", r.infeasible}, {"reused", r.reused}}},
+      {"stop_reason", r.stop_reason},
+      {"bounds_promised", {{"phi_over_alpha_rad", g.phi / g.alpha}, {"two_phi_rad_per_s", 2 * g.phi}}},
+      {"wall_seconds", r.wall_seconds},
+      {"scenario", json::parse(scenario_json_text(r.tuned))},
+      {"versions", json::parse(versions_json_text())}};
+  if (r.holdout_start && r.holdout_best)
+    j["holdout"] = {{"start", result_json(*r.holdout_start)}, {"tuned", result_json(*r.holdout_best)},
+                    {"factor", num(r.holdout_start->objective / r.holdout_best->objective)}};
+  return j.dump(2) + "\n";
+}
+
+void convergence_plot(const std::string& png, const TuneResult& r, const std::string& objective) {
+  std::string data;
+  for (const auto& [e, v] : r.best_so_far)
+    if (v < kInfeasibleBase) data += std::to_string(e) + " " + short_num(std::pow(10.0, v)) + "\n";
+  if (data.empty()) return;
+  gnuplot_png(png,
+              "set title 'ilc tune: best feasible " + objective + " objective so far'\n"
+              "set xlabel 'evaluation'\nset ylabel 'objective (training draws)'\nset logscale y\n"
+              "set format y '10^{%L}'\nset grid\nset key off\n"
+              "plot @best@ using 1:2 with steps lw 2 lc rgb '#1f5fbf'\n",
+              {{"best", data}}, 1000, 650);
+}
+
+}  // namespace
+
+TuneResult tune(const Scenario& s_in, const TuneOptions& o) {
+  const auto t0 = Clock::now();
+  Scenario s = s_in;
+  if (s.tuning.parameters.empty())
+    throw InputError("scenario: tuning.parameters: missing: the scenario names no gains to tune "
+                     "(see examples/paper_2link/scenario.yaml, section tuning)");
+  validate(s);
+  opt::check_algorithm(s.tuning.algorithm, "tuning.algorithm (--algorithm)");
+  {
+    const Vec x0 = gains_of(s);
+    for (size_t i = 0; i < s.tuning.parameters.size(); ++i) {
+      const TunedParameter& p = s.tuning.parameters[i];
+      const double v = x0[static_cast<Eigen::Index>(i)];
+      if (!(v >= p.lower && v <= p.upper))
+        throw InputError("scenario: controller." + p.name + " = " + num_text(v) +
+                         ": is the tuner's starting point and must lie within tuning.parameters." + p.name +
+                         " [" + num_text(p.lower) + ", " + num_text(p.upper) + "]");
+    }
+  }
+  s.store.clear();
+  const std::string setup = "# ilc tune setup: --resume continues only a run with this exact setup\n" +
+                            scenario_to_yaml(s);
+  bool fresh = true;
+  prepare_folder(o.out, setup, o.resume, fresh);
+  const fs::path dir(o.out);
+  const int n = s.dof();
+  const auto names = parameter_names(s);
+  const std::string header = history_header(names, n);
+  std::vector<HistoryRow> replay;
+  long keep = -1;
+  if (!fresh) {
+    bool partial = false;
+    replay = read_history((dir / "history.csv").string(), names, n, partial);
+    std::string text = header;
+    for (const auto& h : replay) text += history_line(h);
+    keep = static_cast<long>(text.size());
+    if (o.progress)
+      std::fprintf(stderr, "ilc tune: resuming from %zu evaluations in history.csv%s\n", replay.size(),
+                   partial ? " (a last row cut short by the interruption is dropped)" : "");
+  }
+  HistoryWriter writer((dir / "history.csv").string(), header, fresh, keep);
+
+  TuneResult res;
+  Evaluator eval(s, o, std::move(replay), writer, res);
+  const DrawSet train{s.seed, s.tuning.draws, true};
+  const DrawSet hold{s.seed + static_cast<std::uint64_t>(s.tuning.draws), s.tuning.holdout_draws, false};
+  const int np = static_cast<int>(names.size());
+  Vec lower(np), upper(np);
+  std::vector<bool> log_scale;
+  for (int i = 0; i < np; ++i) {
+    lower[i] = s.tuning.parameters[static_cast<size_t>(i)].lower;
+    upper[i] = s.tuning.parameters[static_cast<size_t>(i)].upper;
+    log_scale.push_back(s.tuning.parameters[static_cast<size_t>(i)].log_scale);
+  }
+  res.start_x = gains_of(s);
+
+  // The scenario's own gains first, whatever the algorithm: the baseline of every factor.
+  Scenario cur = s;
+  eval.stage = "start";
+  eval(with_gains(cur, res.start_x), res.start_x, train, nullptr);
+
+  auto search = [&](const std::string& algorithm, int budget, const Vec& x0) {
+    opt::SearchOptions so;
+    so.algorithm = algorithm;
+    so.max_evaluations = budget;
+    so.local_fraction = s.tuning.local_fraction;
+    so.max_seconds = s.tuning.max_seconds;
+    so.seed = s.seed;
+    so.log_scale = log_scale;
+    so.xtol_abs = 1e-4;  // log scale: gains to 0.01%
+    so.infeasible_base = kInfeasibleBase;
+    so.on_stage = [&](const std::string& st) {
+      if (eval.stage != "check" && eval.stage != "polish") eval.stage = st;
+    };
+    auto f = [&](const Vec& x) {
+      double v = 0;
+      const CandidateResult r = eval(with_gains(cur, x), x, train, &v);
+      return as_search(s, r);
+    };
+    return opt::minimize(f, num_constraints(s.limits), lower, upper, x0, so);
+  };
+  eval.stage = "global";
+  opt::SearchResult best = search(s.tuning.algorithm, s.tuning.max_evals, res.start_x);
+  res.stop_reason = best.stop_reason;
+
+  // Integration error must not be what the search exploits: re-evaluate the best point ten
+  // times tighter; if the objective moves by more than 5%, tighten and polish again.
+  for (int round = 0; round < 4; ++round) {
+    ToleranceCheck c;
+    c.rtol = cur.solver.rtol;
+    c.rtol_check = c.rtol / 10;
+    eval.stage = "check";
+    const Scenario tight = with_tolerance(cur, cur.solver.rtol / 10, cur.solver.atol / 10);
+    const CandidateResult at = eval(with_gains(cur, best.x), best.x, train, nullptr);
+    const CandidateResult ck = eval(with_gains(tight, best.x), best.x, train, nullptr);
+    c.objective = at.objective;
+    c.objective_check = ck.objective;
+    c.change = std::abs(ck.objective - at.objective) / at.objective;
+    c.passed = std::isfinite(c.change) && c.change <= kToleranceCheckChange;
+    res.checks.push_back(c);
+    if (c.passed || round == 3 || c.rtol_check < 1e-12) break;
+    if (o.progress)
+      std::fprintf(stderr, "\nilc tune: the objective moves by %.1f%% at rtol %g: polishing again at rtol %g\n",
+                   100 * c.change, c.rtol_check, c.rtol_check);
+    cur = tight;
+    eval.stage = "polish";
+    const int budget = std::max(10, static_cast<int>(std::lround(s.tuning.max_evals * s.tuning.local_fraction / 2)));
+    best = search(local_algorithm(s.tuning.algorithm), budget, best.x);  // starts at best.x: never worse
+  }
+
+  res.best_x = best.x;
+  eval.stage = "final";
+  res.best = eval(with_gains(cur, best.x), best.x, train, nullptr);
+  res.start = eval(with_gains(cur, res.start_x), res.start_x, train, nullptr);
+  res.feasible = res.best.status == CandidateResult::Status::kOk;
+  if (hold.count > 0) {
+    eval.stage = "holdout-start";
+    res.holdout_start = eval(with_gains(cur, res.start_x), res.start_x, hold, nullptr);
+    eval.stage = "holdout-tuned";
+    res.holdout_best = eval(with_gains(cur, best.x), best.x, hold, nullptr);
+  }
+  if (o.progress) std::fprintf(stderr, "\n");
+
+  res.tuned = with_gains(cur, best.x);
+  res.tuned.seed = hold.first_seed;  // `ilc verify tuned.yaml --draws H` checks the held-out draws
+  res.tuned.draws.clear();
+  res.tuned.disturbance_shapes.clear();
+  res.tuned.store = s_in.store;
+  res.wall_seconds = std::chrono::duration<double>(Clock::now() - t0).count();
+
+  std::ostringstream head;
+  head << "Tuned by ilc tune (" << s.tuning.algorithm << ", " << res.search_evaluations << " evaluations, objective "
+       << to_string(s.tuning.objective) << ") from " << s.name << ".\n"
+       << "Objective on the training draws (seeds " << train.first_seed << ".." << train.first_seed + train.count - 1
+       << "): " << short_num(res.start.objective) << " at the start, " << short_num(res.best.objective) << " tuned";
+  if (res.holdout_best)
+    head << ";\non the held-out draws (seeds " << hold.first_seed << ".." << hold.first_seed + hold.count - 1
+         << "): " << short_num(res.holdout_start->objective) << " at the start, "
+         << short_num(res.holdout_best->objective) << " tuned";
+  head << ".\nrun.seed is the first held-out seed: `ilc verify tuned.yaml --draws " << hold.count
+       << "` checks exactly the held-out draws.\nsolver.rtol is the tolerance the tolerance check accepted.";
+  write_file_atomic((dir / "tuned.yaml").string(), scenario_to_yaml(res.tuned, head.str()));
+  write_file_atomic((dir / "summary.json").string(), summary_json(s, res, o, train, hold));
+  if (o.plots && gnuplot_available()) {
+    convergence_plot((dir / "convergence.png").string(), res, to_string(s.tuning.objective));
+    // The tuned gains' own run (first held-out draw), as `ilc simulate tuned.yaml` writes it.
+    Scenario sim = res.tuned;
+    sim.store = {sim.iterations - 1};
+    const RunResult run = run_scheme(sim, Scheme::kErrorTracking, scenario_draws(sim));
+    StagedDirectory staged((dir / "tuned_simulation").string(), "summary.json");
+    RunInfo info;
+    info.scenario_source = (dir / "tuned.yaml").string();
+    info.draws_source = "seed";
+    info.command_line = o.command_line;
+    info.wall_seconds = run.wall_seconds;
+    write_results(staged.path(), sim, scenario_draws(sim), {run}, info);
+    write_plots(staged.path(), sim, {run});
+    staged.commit();
+  }
+  return res;
+}
+
+}  // namespace ilc::tuner
