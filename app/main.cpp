@@ -102,6 +102,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"tracking", "bound-ratio"}));
   t->add_option("--max-evals", tun.max_evals, "Evaluations of the search (default: tuning.max_evals)")
       ->check(CLI::Range(1, 100000000));
+  t->add_option("--max-seconds", tun.max_seconds,
+                "Wall time of the search, s; 0: none (default: tuning.max_seconds). A run stopped by it\n"
+                "cannot be resumed to the same result")
+      ->check(CLI::Range(0.0, 1e9));
   t->add_option("--draws", tun.draws,
                 "Training draws, the same for every candidate: seeds S..S+N-1 (default: tuning.draws)")
       ->check(CLI::Range(1, 100000));

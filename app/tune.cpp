@@ -18,6 +18,7 @@ int tune(const TuneOptions& o) {
       s.tuning.objective = *o.objective == "tracking" ? TuningObjective::kTracking : TuningObjective::kBoundRatio;
     if (o.max_evals) s.tuning.max_evals = *o.max_evals;
     if (o.draws) s.tuning.draws = *o.draws;
+    if (o.max_seconds) s.tuning.max_seconds = *o.max_seconds;
     if (o.seed && !s.draws.empty())
       throw InputError("--seed: the scenario gives its random numbers explicitly (run.draws)");
     if (o.seed) s.seed = static_cast<std::uint64_t>(*o.seed);

@@ -10,6 +10,7 @@ struct TuneOptions {
   std::string scenario;  // empty: the embedded paper scenario
   std::optional<std::string> algorithm, objective;
   std::optional<int> max_evals, draws;
+  std::optional<double> max_seconds;
   std::optional<long long> seed;
   int threads = 0;
   std::string out;       // empty: results/<scenario name>_tune_<objective>

@@ -88,9 +88,12 @@ tuning:                   # ilc tune: the searched gains (the rest stay as above
     phi:    {lower: 1.0e-6, upper: 0.01}
   objective: tracking     # tracking | bound-ratio (max(max|q~|/(phi/alpha), max|dq~|/(2 phi)), worst draw and joint)
   error: {measure: max, joints: worst, velocity_weight: 0}   # max_j max_{[t_h,T]} |q~_j| at the final iteration
-  aggregate: mean         # over the draws: mean | worst | quantile (with quantile: p)
+  aggregate: mean         # over the draws: mean | worst | quantile
+  quantile: 0.9           # for aggregate: quantile, nearest rank: the smallest value >= ceil(p N) draws' values
   draws: 4                # training draws: seeds run.seed .. run.seed+3, the same for every candidate
   holdout_draws: 8        # never seen by the search: the seeds after the training ones
-  algorithm: GN_DIRECT_L+LN_SBPLX
-  max_evals: 300
+  algorithm: GN_DIRECT_L+LN_SBPLX   # any derivative-free NLopt name, or GLOBAL+LOCAL (polish from the global best)
+  max_evals: 300          # of the search; the tolerance check and the held-out runs come on top
+  local_fraction: 0.3     # GLOBAL+LOCAL: the polish's share of max_evals
+  max_seconds: 0          # wall time of the search; 0: none (a wall-time stop cannot be resumed exactly)
   candidate_seconds: 60   # wall-time cap of one candidate (all its draws); beyond it, a failed point

@@ -119,7 +119,7 @@ BOOST_AUTO_TEST_CASE(bad_tuning_sections_are_refused) {
           "tuning.parameters.mu.scale = 'cubic': must be one of linear, log");
   refused(paper_with(mu, "    mu:     {lower: 0.5, upper: .nan}"), "tuning.parameters.mu.upper = .nan: must be a finite number");
   refused(paper_with("  aggregate: mean", "  aggregate: median"), "tuning.aggregate = 'median'");
-  refused(paper_with("  aggregate: mean", "  aggregate: quantile\n  quantile: 1.5"), "tuning.quantile = 1.5: must be in (0, 1]");
+  refused(paper_with("  quantile: 0.9", "  quantile: 1.5"), "tuning.quantile = 1.5: must be in (0, 1]");
   refused(paper_with("  draws: 4", "  draws: 0"), "tuning.draws = 0: must be in 1..100000");
   refused(paper_with("  candidate_seconds: 60", "  candidate_seconds: 0"), "tuning.candidate_seconds = 0: must be > 0");
   refused(paper_with("  torque: [23, 8.2]", "  torque: [23]"), "limits.torque has 1 entries: must have one per joint (2)");
@@ -145,6 +145,31 @@ BOOST_AUTO_TEST_CASE(bad_tuning_sections_are_refused) {
     return std::string(e.what()).find("controller.mu = 5: is the tuner's starting point and must lie within "
                                       "tuning.parameters.mu [10, 500]") != std::string::npos;
   });
+}
+
+// The program: a bad tuning section or algorithm is exit code 2 with the field named, before
+// anything runs or is written.
+BOOST_AUTO_TEST_CASE(the_program_refuses_bad_input_with_exit_code_2) {
+  TempDir d;
+  fs::create_directories(d.path);
+  std::ofstream(d / "bad.yaml") << paper_with("    phi:    {lower: 1.0e-6, upper: 0.01}",
+                                              "    phi:    {lower: 0.02, upper: 0.01}");
+  auto run = [&](const std::string& args, std::string& out) {
+    const std::string cmd = std::string(ILC_BINARY) + " tune " + args + " 2>&1";
+    FILE* p = popen(cmd.c_str(), "r");
+    char buf[4096];
+    out.clear();
+    for (size_t n; (n = fread(buf, 1, sizeof buf, p)) > 0;) out.append(buf, n);
+    const int st = pclose(p);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+  };
+  std::string out;
+  BOOST_TEST(run(d / "bad.yaml" + " --out " + d / "o1", out) == 2);
+  BOOST_TEST(out.find("tuning.parameters.phi.lower = 0.02: must be <= upper") != std::string::npos, out);
+  BOOST_TEST(run("--algorithm GN_NOPE --out " + d / "o2", out) == 2);
+  BOOST_TEST(out.find("GN_NOPE: not an NLopt algorithm") != std::string::npos, out);
+  BOOST_TEST(!fs::exists(d / "o1"));
+  BOOST_TEST(!fs::exists(d / "o2"));
 }
 
 BOOST_AUTO_TEST_CASE(limits_and_tuning_round_trip) {
@@ -264,6 +289,34 @@ BOOST_AUTO_TEST_CASE(failed_candidates_are_recorded_and_skipped) {
   BOOST_TEST(to_string(r.best.status) == "ok");
   BOOST_TEST(r.best.objective < r.start.objective);
   BOOST_TEST(fs::exists(d / "out/tuned.yaml"));
+}
+
+// At a loose tolerance the check moves the objective by more than 5%: the tuner tightens rtol
+// and polishes again, and tuned.yaml carries the tolerance that passed.
+BOOST_AUTO_TEST_CASE(a_loose_tolerance_is_refined) {
+  // High gains and a thin layer (near what the paper run's tuning finds), where the final error is
+  // small enough for rtol 1e-4 to matter.
+  Scenario s = small();
+  s.iterations = 6;
+  Gains& g = s.controller.gains;
+  g.mu = 27;
+  g.gamma1 = 800;
+  g.gamma2 = 500;
+  g.alpha = 45;
+  g.phi = 2e-6;
+  s.solver.rtol = 1e-4;
+  s.solver.atol = 1e-6;
+  s.tuning.parameters = {{"mu", 10, 50, true}, {"phi", 1e-6, 1e-5, true}};
+  s.tuning.max_evals = 12;
+  TempDir d;
+  const TuneResult r = tune(s, quiet(d / "out"));
+  BOOST_REQUIRE(!r.checks.empty());
+  BOOST_TEST(!r.checks.front().passed, "rtol 1e-4 moved the objective by only " << r.checks.front().change);
+  BOOST_TEST(r.checks.size() >= 2u);
+  BOOST_TEST(r.tuned.solver.rtol < 1e-4);
+  BOOST_TEST(r.tuned.solver.rtol == r.checks.back().rtol);
+  BOOST_TEST(read(d / "out/history.csv").find(",polish,") != std::string::npos);
+  BOOST_TEST(load_scenario_file(d / "out/tuned.yaml").solver.rtol == r.tuned.solver.rtol);
 }
 
 BOOST_AUTO_TEST_CASE(history_rows_round_trip) {
