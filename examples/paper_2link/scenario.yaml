@@ -96,4 +96,4 @@ tuning:                   # ilc tune: the searched gains (the rest stay as above
   max_evals: 300          # of the search; the tolerance check and the held-out runs come on top
   local_fraction: 0.3     # GLOBAL+LOCAL: the polish's share of max_evals
   max_seconds: 0          # wall time of the search; 0: none (a wall-time stop cannot be resumed exactly)
-  candidate_seconds: 60   # wall-time cap of one candidate (all its draws); beyond it, a failed point
+  run_seconds: 60         # wall-time cap of one draw's simulation (its 21 iterations); beyond it, a failed point

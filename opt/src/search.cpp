@@ -70,7 +70,12 @@ struct Context {
   double last_f = HUGE_VAL;
   std::exception_ptr error;  // thrown by f: NLopt would turn it into "nlopt failure"
 
+  std::vector<double> start_y;  // the stage's start, and the point it stands for exactly
+  Vec start_x;
+
   Vec to_x(const double* y, unsigned n) const {
+    // exp(log x) need not be x: the start is passed as given, so a caller sees the same point.
+    if (start_y.size() == n && std::equal(start_y.begin(), start_y.end(), y)) return start_x;
     Vec x(static_cast<Eigen::Index>(n));
     for (unsigned i = 0; i < n; ++i) {
       const bool lg = !o->log_scale.empty() && o->log_scale[i];
@@ -186,7 +191,14 @@ SearchResult minimize(const std::function<Evaluation(const Vec&)>& f, int num_co
       opt.set_maxtime(left);
     }
     opt.set_stopval(o.stop_at);
-    if (!st.global && o.xtol_abs > 0) opt.set_xtol_abs(o.xtol_abs);
+    if (!st.global && o.xtol_abs > 0) {
+      std::vector<double> tol(n);
+      for (unsigned i = 0; i < n; ++i) {
+        const bool lg = !o.log_scale.empty() && o.log_scale[i];
+        tol[i] = lg ? o.xtol_abs : o.xtol_abs * (hi[i] - lo[i]);  // a fraction of the range when linear
+      }
+      opt.set_xtol_abs(tol);
+    }
     ctx.native = native_constraints(st.algorithm) && num_constraints > 0;
     opt.set_min_objective(&objective_cb, &ctx);
     if (ctx.native)
@@ -195,11 +207,15 @@ SearchResult minimize(const std::function<Evaluation(const Vec&)>& f, int num_co
         opt.add_inequality_constraint(&constraint_i, &refs[static_cast<size_t>(i)], 0.0);
       }
     std::vector<double> ys = y;
-    if (si > 0 && best.x.size() == static_cast<Eigen::Index>(n))
+    ctx.start_x = x0.cwiseMax(lower).cwiseMin(upper);
+    if (si > 0 && best.x.size() == static_cast<Eigen::Index>(n)) {
+      ctx.start_x = best.x;
       for (unsigned i = 0; i < n; ++i) {
         const bool lg = !o.log_scale.empty() && o.log_scale[i];
         ys[i] = std::clamp(lg ? std::log(best.x[i]) : best.x[i], lo[i], hi[i]);
       }
+    }
+    ctx.start_y = ys;
     double fy = 0;
     try {
       best.stop_reason = reason(opt.optimize(ys, fy));

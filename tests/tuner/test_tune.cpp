@@ -121,7 +121,7 @@ BOOST_AUTO_TEST_CASE(bad_tuning_sections_are_refused) {
   refused(paper_with("  aggregate: mean", "  aggregate: median"), "tuning.aggregate = 'median'");
   refused(paper_with("  quantile: 0.9", "  quantile: 1.5"), "tuning.quantile = 1.5: must be in (0, 1]");
   refused(paper_with("  draws: 4", "  draws: 0"), "tuning.draws = 0: must be in 1..100000");
-  refused(paper_with("  candidate_seconds: 60", "  candidate_seconds: 0"), "tuning.candidate_seconds = 0: must be > 0");
+  refused(paper_with("  run_seconds: 60", "  run_seconds: 0"), "tuning.run_seconds = 0: must be > 0");
   refused(paper_with("  torque: [23, 8.2]", "  torque: [23]"), "limits.torque has 1 entries: must have one per joint (2)");
   refused(paper_with("  torque: [23, 8.2]", "  torque: [23, -1]"), "limits.torque[1] = -1: must be > 0");
   refused(paper_with("  torque_rate: off", "  torque_rate: fast"), "limits.torque_rate");
@@ -226,6 +226,10 @@ BOOST_AUTO_TEST_CASE(objective_definitions) {
   BOOST_TEST(aggregate(a, v) == 3);
   a.quantile = 1.0;
   BOOST_TEST(aggregate(a, v) == 4);
+  std::vector<double> fifty(50);
+  for (int i = 0; i < 50; ++i) fifty[static_cast<size_t>(i)] = i + 1;
+  a.quantile = 0.14;  // ceil(7) = 7, although 0.14 * 50 = 7.000000000000001 in floating point
+  BOOST_TEST(aggregate(a, fifty) == 7);
   a.objective = TuningObjective::kBoundRatio;  // always the worst draw
   a.quantile = 0.5;
   BOOST_TEST(aggregate(a, v) == 4);
@@ -247,6 +251,7 @@ BOOST_AUTO_TEST_CASE(candidates_are_deterministic_and_thread_independent) {
   BOOST_TEST(one.per_draw == two.per_draw);
   BOOST_TEST((one.peak_torque.array() == two.peak_torque.array()).all());
   BOOST_TEST((one.torque_rate.array() == two.torque_rate.array()).all());
+  BOOST_TEST((one.torque_rms.array() == two.torque_rms.array()).all());
   BOOST_TEST(one.per_draw[0] != one.per_draw[1]);  // different draws, different errors
   // Over a limit: infeasible, with the limit and the amount named.
   s.limits.torque = one.peak_torque * 0.9;
@@ -333,6 +338,7 @@ BOOST_AUTO_TEST_CASE(history_rows_round_trip) {
   h.result.reason = "exceeds limits: \"torque_1\", by 3%";
   for (Vec* v : {&h.result.peak_torque, &h.result.torque_rate, &h.result.torque_rms}) *v = Vec::Constant(2, M_PI);
   h.result.wall_seconds = 0.125;
+  h.result.per_draw = {1e-7, 0.1 + 0.7};
   TempDir d;
   fs::create_directories(d.path);
   const std::vector<std::string> names{"mu", "phi"};
@@ -344,8 +350,18 @@ BOOST_AUTO_TEST_CASE(history_rows_round_trip) {
   BOOST_TEST(history_line(rows[0]) == history_line(h));
   BOOST_TEST(rows[0].x[0] == 0.1 + 0.2);  // bit for bit
   BOOST_TEST(rows[0].result.reason == h.result.reason);
-  std::ofstream(d / "bad.csv") << history_header(names, 2) << "1,global,1e-7,x\n";
-  BOOST_CHECK_THROW(read_history(d / "bad.csv", names, 2, partial), InputError);
+  BOOST_TEST(rows[0].result.per_draw == h.result.per_draw);
+  long complete = 0;
+  read_history(d / "h.csv", names, 2, partial, &complete);
+  BOOST_TEST(complete == static_cast<long>((history_header(names, 2) + history_line(h)).size()));
+  std::ofstream(d / "short.csv") << history_header(names, 2) << "1,global,1e-7,x\n";
+  BOOST_CHECK_THROW(read_history(d / "short.csv", names, 2, partial), InputError);
+  std::string bad = history_line(h);
+  bad.replace(bad.find("1e-07"), 5, "1e-0x");
+  std::ofstream(d / "bad.csv") << history_header(names, 2) << bad;
+  BOOST_CHECK_EXCEPTION(read_history(d / "bad.csv", names, 2, partial), InputError, [](const InputError& e) {
+    return std::string(e.what()).find("row 2, column rtol: '1e-0x' is not a number") != std::string::npos;
+  });
 }
 
 // An interrupted run, resumed, reaches the uninterrupted run's result: the same tuned.yaml and
@@ -377,6 +393,12 @@ BOOST_AUTO_TEST_CASE(resume_reaches_the_same_result) {
   BOOST_TEST(without_wall_times(read(d / "cut/history.csv")) == without_wall_times(history));
   BOOST_TEST((resumed.best_x.array() == full.best_x.array()).all());
   BOOST_TEST(resumed.best.objective == full.best.objective);
+  BOOST_TEST(resumed.best.per_draw == full.best.per_draw);
+  BOOST_TEST(resumed.start.per_draw == full.start.per_draw);
+  BOOST_REQUIRE(resumed.holdout_best && full.holdout_best);
+  BOOST_TEST(resumed.holdout_best->per_draw == full.holdout_best->per_draw);
+  BOOST_TEST(resumed.evaluations == full.evaluations);
+  BOOST_TEST(resumed.reused == full.reused);
 }
 
 // The same through the program, with a real SIGKILL in the middle of the search.
@@ -415,4 +437,16 @@ BOOST_AUTO_TEST_CASE(resume_after_a_kill) {
   BOOST_REQUIRE(std::system((base + d / "killed" + " --resume >/dev/null 2>&1").c_str()) == 0);
   BOOST_TEST(read(d / "killed/tuned.yaml") == read(d / "full/tuned.yaml"));
   BOOST_TEST(without_wall_times(read(d / "killed/history.csv")) == without_wall_times(read(d / "full/history.csv")));
+  // summary.json too, but for what no two runs share (the command line names the folder).
+  auto stable = [](const std::string& json) {
+    std::istringstream in(json);
+    std::string out;
+    for (std::string line; std::getline(in, line);)
+      if (line.find("\"wall_seconds\"") == std::string::npos && line.find("\"command_line\"") == std::string::npos)
+        out += line + "\n";
+    return out;
+  };
+  const std::string summary = stable(read(d / "full/summary.json"));
+  BOOST_TEST(summary.find("\"per_draw\": [\n") != std::string::npos);
+  BOOST_TEST(stable(read(d / "killed/summary.json")) == summary);
 }

@@ -31,8 +31,7 @@ struct DrawOutcome {
   Vec peak, rate, rms;
 };
 
-DrawOutcome run_draw(const Scenario& s, const Draws& draws,
-                     std::chrono::steady_clock::time_point deadline) {
+DrawOutcome run_draw(const Scenario& s, const Draws& draws) {
   DrawOutcome out;
   const int n = s.dof();
   out.peak.setZero(n);
@@ -40,7 +39,9 @@ DrawOutcome run_draw(const Scenario& s, const Draws& draws,
   out.rms.setZero(n);
   RunOptions ro;
   ro.quadratures = false;  // the metrics only: about a quarter faster (bench_paper)
-  ro.deadline = deadline;
+  ro.deadline = std::chrono::steady_clock::now() +  // each draw its own clock: the same cap on any thread count
+                std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                    std::chrono::duration<double>(s.tuning.run_seconds));
   try {
     SchemeRunner runner(s, Scheme::kErrorTracking, ro);
     IterationRecord rec;
@@ -51,12 +52,13 @@ DrawOutcome run_draw(const Scenario& s, const Draws& draws,
       out.rms = out.rms.cwiseMax(rec.rms_tau);
     }
     out.objective = draw_objective(s.tuning, s.controller.gains, rec);
-    if (!std::isfinite(out.objective) || !out.peak.allFinite() || !out.rate.allFinite())
+    if (!std::isfinite(out.objective) || !out.peak.allFinite() || !out.rate.allFinite() || !out.rms.allFinite())
       out.reason = "a metric of the final iteration is not finite";
     else
       out.ok = true;
   } catch (const SolverError& e) {
     out.reason = e.what();
+    std::replace(out.reason.begin(), out.reason.end(), '\n', ' ');  // one line in history.csv
   }
   return out;
 }
@@ -103,7 +105,8 @@ double aggregate(const TuningSpec& t, std::vector<double> v) {
   if (t.aggregate == DrawAggregate::kMean)
     return std::accumulate(v.begin(), v.end(), 0.0) / static_cast<double>(v.size());
   std::sort(v.begin(), v.end());
-  const auto rank = static_cast<size_t>(std::ceil(t.quantile * static_cast<double>(v.size())));
+  // ceil(p N) without the rounding of p N (0.14 * 50 = 7.000000000000001)
+  const auto rank = static_cast<size_t>(std::ceil(t.quantile * static_cast<double>(v.size()) * (1 - 1e-12)));
   return v[std::clamp<size_t>(rank, 1, v.size()) - 1];
 }
 
@@ -139,9 +142,6 @@ std::vector<std::string> constraint_names(const ArmLimits& l) {
 
 CandidateResult evaluate_candidate(const Scenario& s, const DrawSet& set, int threads) {
   const auto start = std::chrono::steady_clock::now();
-  const auto deadline =
-      start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
-                  std::chrono::duration<double>(s.tuning.candidate_seconds));
   std::vector<DrawOutcome> out(static_cast<size_t>(set.count));
   std::atomic<int> next{0};
   std::exception_ptr failure;
@@ -155,7 +155,7 @@ CandidateResult evaluate_candidate(const Scenario& s, const DrawSet& set, int th
           sd.draws.clear();  // explicit draws and shapes belong to the scenario's own draw
           sd.disturbance_shapes.clear();
         }
-        out[static_cast<size_t>(d)] = run_draw(sd, scenario_draws(sd), deadline);
+        out[static_cast<size_t>(d)] = run_draw(sd, scenario_draws(sd));
       } catch (...) {
         std::lock_guard<std::mutex> g(lock);
         if (!failure) failure = std::current_exception();

@@ -37,7 +37,7 @@ std::string history_header(const std::vector<std::string>& parameters, int n) {
   h += ",objective,search_value,status";
   for (const char* v : kVectors)
     for (int j = 1; j <= n; ++j) h += "," + std::string(v) + std::to_string(j);
-  return h + ",wall_seconds,reason\n";
+  return h + ",wall_seconds,per_draw,reason\n";
 }
 
 std::string history_line(const HistoryRow& r) {
@@ -55,11 +55,16 @@ std::string history_line(const HistoryRow& r) {
   for (const Vec* v : {&r.result.peak_torque, &r.result.torque_rate, &r.result.torque_rms})
     for (Eigen::Index j = 0; j < v->size(); ++j) num((*v)[j]);
   num(r.result.wall_seconds);
+  s += ',';
+  for (size_t d = 0; d < r.result.per_draw.size(); ++d) {  // ';'-separated: the summary needs them on resume
+    if (d) s += ';';
+    append_number(s, r.result.per_draw[d]);
+  }
   return s + "," + quoted(r.result.reason) + "\n";
 }
 
 std::vector<HistoryRow> read_history(const std::string& path, const std::vector<std::string>& parameters,
-                                     int n, bool& dropped_partial) {
+                                     int n, bool& dropped_partial, long* complete_bytes) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot read");
   std::stringstream ss;
@@ -77,6 +82,7 @@ std::vector<HistoryRow> read_history(const std::string& path, const std::vector<
     return c;
   }();
   size_t pos = header.size();
+  if (complete_bytes) *complete_bytes = static_cast<long>(pos);
   int row = 1;
   while (pos < text.size()) {
     const size_t end = text.find('\n', pos);
@@ -84,6 +90,7 @@ std::vector<HistoryRow> read_history(const std::string& path, const std::vector<
       dropped_partial = true;
       break;
     }
+    if (complete_bytes) *complete_bytes = static_cast<long>(end + 1);
     const std::string line = text.substr(pos, end - pos);
     pos = end + 1;
     ++row;
@@ -107,32 +114,40 @@ std::vector<HistoryRow> read_history(const std::string& path, const std::vector<
       if (reason[i] == '"') ++i;
     }
     size_t c = 0;
-    auto number = [&](const std::string& s) {
+    // The number in text s of column `col` (from_chars reads inf and nan, as to_chars writes them).
+    auto parse = [&](const std::string& s, size_t col) {
       double v = 0;
       const char* b = s.data();
       const auto r = std::from_chars(b, b + s.size(), v);
-      if (s == "inf") return HUGE_VAL;
-      if (s == "nan" || s == "-nan") return std::nan("");
       if (r.ec != std::errc() || r.ptr != b + s.size())
-        throw InputError(path + " row " + std::to_string(row) + ", column " + names[c] + ": '" + s +
+        throw InputError(path + " row " + std::to_string(row) + ", column " + names[col] + ": '" + s +
                          "' is not a number");
       return v;
     };
+    auto number = [&] {
+      const size_t col = c++;
+      return parse(f[col], col);
+    };
     HistoryRow h;
-    h.eval = static_cast<int>(number(f[c++]));
+    h.eval = static_cast<int>(number());
     h.stage = f[c++];
-    h.rtol = number(f[c++]);
-    h.atol = number(f[c++]);
+    h.rtol = number();
+    h.atol = number();
     h.x.resize(static_cast<Eigen::Index>(parameters.size()));
-    for (Eigen::Index i = 0; i < h.x.size(); ++i) h.x[i] = number(f[c++]);
-    h.result.objective = number(f[c++]);
-    h.search_value = number(f[c++]);
+    for (Eigen::Index i = 0; i < h.x.size(); ++i) h.x[i] = number();
+    h.result.objective = number();
+    h.search_value = number();
     h.result.status = parse_status(f[c++], row);
     for (Vec* v : {&h.result.peak_torque, &h.result.torque_rate, &h.result.torque_rms}) {
       v->resize(n);
-      for (int j = 0; j < n; ++j) (*v)[j] = number(f[c++]);
+      for (int j = 0; j < n; ++j) (*v)[j] = number();
     }
-    h.result.wall_seconds = number(f[c++]);
+    h.result.wall_seconds = number();
+    {
+      const size_t col = c++;
+      std::stringstream pd(f[col]);
+      for (std::string x; std::getline(pd, x, ';');) h.result.per_draw.push_back(parse(x, col));
+    }
     h.result.reason = unq;
     rows.push_back(h);
   }

@@ -220,6 +220,7 @@ std::string summary_json(const Scenario& s, const TuneResult& r, const TuneOptio
   for (const auto& c : r.checks)
     checks.push_back({{"rtol", c.rtol}, {"rtol_check", c.rtol_check}, {"objective", num(c.objective)},
                       {"objective_check", num(c.objective_check)}, {"change", num(c.change)},
+                      {"status_changed", c.status_changed},
                       {"passed", c.passed}});
   json limits = json::object();
   auto vec = [&](const Vec& v) {
@@ -309,10 +310,10 @@ TuneResult tune(const Scenario& s_in, const TuneOptions& o) {
   long keep = -1;
   if (!fresh) {
     bool partial = false;
-    replay = read_history((dir / "history.csv").string(), names, n, partial);
-    std::string text = header;
-    for (const auto& h : replay) text += history_line(h);
-    keep = static_cast<long>(text.size());
+    replay = read_history((dir / "history.csv").string(), names, n, partial, &keep);
+    if (s.tuning.max_seconds > 0)
+      std::fprintf(stderr, "ilc tune: warning: tuning.max_seconds is set: a time-limited search resumed does not "
+                           "in general reach the uninterrupted run's result\n");
     if (o.progress)
       std::fprintf(stderr, "ilc tune: resuming from %zu evaluations in history.csv%s\n", replay.size(),
                    partial ? " (a last row cut short by the interruption is dropped)" : "");
@@ -346,7 +347,7 @@ TuneResult tune(const Scenario& s_in, const TuneOptions& o) {
     so.max_seconds = s.tuning.max_seconds;
     so.seed = s.seed;
     so.log_scale = log_scale;
-    so.xtol_abs = 1e-4;  // log scale: gains to 0.01%
+    so.xtol_abs = 1e-4;  // gains to 0.01% on a log scale, 1e-4 of the range on a linear one
     so.infeasible_base = kInfeasibleBase;
     so.on_stage = [&](const std::string& st) {
       if (eval.stage != "check" && eval.stage != "polish") eval.stage = st;
@@ -371,16 +372,19 @@ TuneResult tune(const Scenario& s_in, const TuneOptions& o) {
     eval.stage = "check";
     const Scenario tight = with_tolerance(cur, cur.solver.rtol / 10, cur.solver.atol / 10);
     const CandidateResult at = eval(with_gains(cur, best.x), best.x, train, nullptr);
+    if (at.status == CandidateResult::Status::kFailed) break;  // nothing to check: no point ran
     const CandidateResult ck = eval(with_gains(tight, best.x), best.x, train, nullptr);
     c.objective = at.objective;
     c.objective_check = ck.objective;
     c.change = std::abs(ck.objective - at.objective) / at.objective;
-    c.passed = std::isfinite(c.change) && c.change <= kToleranceCheckChange;
+    c.status_changed = ck.status != at.status;  // e.g. within the limits only at the looser tolerance
+    c.passed = std::isfinite(c.change) && c.change <= kToleranceCheckChange && !c.status_changed;
     res.checks.push_back(c);
     if (c.passed || round == 3 || c.rtol_check < 1e-12) break;
     if (o.progress)
-      std::fprintf(stderr, "\nilc tune: the objective moves by %.1f%% at rtol %g: polishing again at rtol %g\n",
-                   100 * c.change, c.rtol_check, c.rtol_check);
+      std::fprintf(stderr, "\nilc tune: at rtol %g the objective moves by %.1f%%%s: polishing again at rtol %g\n",
+                   c.rtol_check, 100 * c.change,
+                   c.status_changed ? (" and the point becomes " + to_string(ck.status)).c_str() : "", c.rtol_check);
     cur = tight;
     eval.stage = "polish";
     const int budget = std::max(10, static_cast<int>(std::lround(s.tuning.max_evals * s.tuning.local_fraction / 2)));

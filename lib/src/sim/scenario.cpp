@@ -65,7 +65,8 @@ void validate_limits_and_tuning(const Scenario& s) {
   if (T.holdout_draws < 0) fail("tuning.holdout_draws", T.holdout_draws, "must be >= 0");
   if (T.max_evals < 1) fail("tuning.max_evals", T.max_evals, "must be >= 1");
   non_negative("tuning.max_seconds", T.max_seconds);
-  positive("tuning.candidate_seconds", T.candidate_seconds);
+  positive("tuning.run_seconds", T.run_seconds);
+  if (T.run_seconds > 1e6) fail("tuning.run_seconds", T.run_seconds, "must be <= 1e6 (11 days)");
   finite("tuning.local_fraction", T.local_fraction);
   if (!(T.local_fraction > 0 && T.local_fraction < 1))
     fail("tuning.local_fraction", T.local_fraction, "must be in (0, 1)");

@@ -182,7 +182,7 @@ void parse_limits(const Field& f, ArmLimits& L) {
 
 void parse_tuning(const Field& f, TuningSpec& T) {
   f.map_with({"parameters", "objective", "error", "aggregate", "quantile", "draws", "holdout_draws",
-              "algorithm", "max_evals", "max_seconds", "candidate_seconds", "local_fraction"});
+              "algorithm", "max_evals", "max_seconds", "run_seconds", "local_fraction"});
   const Field ps = f.at("parameters");
   ps.map_with({"mu", "gamma1", "gamma2", "alpha", "phi"});
   if (ps.node.size() == 0) ps.fail("must name at least one of mu, gamma1, gamma2, alpha, phi");
@@ -225,7 +225,7 @@ void parse_tuning(const Field& f, TuningSpec& T) {
   if (f.has("algorithm")) T.algorithm = f.at("algorithm").str();
   if (f.has("max_evals")) T.max_evals = static_cast<int>(f.at("max_evals").integer(1, 100000000L));
   if (f.has("max_seconds")) T.max_seconds = f.at("max_seconds").num();
-  if (f.has("candidate_seconds")) T.candidate_seconds = f.at("candidate_seconds").num();
+  if (f.has("run_seconds")) T.run_seconds = f.at("run_seconds").num();
   if (f.has("local_fraction")) T.local_fraction = f.at("local_fraction").num();
 }
 
@@ -488,7 +488,7 @@ std::string scenario_to_yaml(const Scenario& s, const std::string& comment) {
     t["algorithm"] = T.algorithm;
     t["max_evals"] = T.max_evals;
     t["max_seconds"] = T.max_seconds;
-    t["candidate_seconds"] = T.candidate_seconds;
+    t["run_seconds"] = T.run_seconds;
     t["local_fraction"] = T.local_fraction;
   }
   YAML::Emitter out;

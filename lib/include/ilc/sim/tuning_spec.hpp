@@ -49,7 +49,9 @@ struct TuningSpec {
   std::string algorithm = "GN_DIRECT_L+LN_SBPLX";  // NLopt names; GLOBAL+LOCAL: polish after
   int max_evals = 300;           // of the search (the tolerance check and held-out runs come on top)
   double max_seconds = 0.0;      // wall time of the search; 0: none
-  double candidate_seconds = 60.0;  // wall-time cap of one candidate; beyond it, infeasible
+  // Wall-time cap of one draw's simulation, all iterations (each draw its own clock, so the cap
+  // does not depend on the thread count; it does on the machine: max_steps is the exact cap).
+  double run_seconds = 60.0;
   double local_fraction = 0.3;   // share of max_evals given to the local polish of GLOBAL+LOCAL
 };
 

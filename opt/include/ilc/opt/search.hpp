@@ -28,7 +28,9 @@ struct SearchOptions {
   double local_fraction = 0.3;   // GLOBAL+LOCAL: the local stage's share of max_evaluations
   double max_seconds = 0.0;      // 0: no limit
   double stop_at = -HUGE_VAL;    // stop once f <= stop_at at a feasible point (NLopt's stopval)
-  double xtol_abs = 0.0;         // local stages stop when a step moves each coordinate less (search scale)
+  // Local stages stop when a step moves every coordinate less than this: in log x on log-scaled
+  // dimensions, as a fraction of upper - lower on linear ones. 0: no such stop.
+  double xtol_abs = 0.0;
   std::uint64_t seed = 1;        // for the stochastic algorithms
   std::vector<bool> log_scale;   // per dimension: search log(x) (positive bounds); empty: all linear
   // Algorithms without native constraint support (and every algorithm for a failed point) see

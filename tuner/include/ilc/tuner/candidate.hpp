@@ -51,7 +51,7 @@ struct DrawSet {
 
 // Simulates the error-tracking scheme of s on the draws, in parallel on `threads` threads
 // (0: all cores); the result does not depend on the thread count. A solver failure, a
-// non-finite metric or the wall-time cap (s.tuning.candidate_seconds) gives kFailed with its
+// non-finite metric or a draw over the wall-time cap (s.tuning.run_seconds) gives kFailed with its
 // reason, never an exception.
 CandidateResult evaluate_candidate(const Scenario& s, const DrawSet& draws, int threads);
 

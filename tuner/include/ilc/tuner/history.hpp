@@ -24,10 +24,11 @@ std::string history_header(const std::vector<std::string>& parameters, int n);
 std::string history_line(const HistoryRow& r);
 
 // Reads the complete rows of a history file written with this header; a last line cut short
-// by an interruption is dropped (and counted in `dropped_partial`). A row that does not parse
-// is an InputError naming the row and column.
+// by an interruption is dropped (dropped_partial), and complete_bytes is where it starts, the
+// length to truncate the file to. A row that does not parse is an InputError naming the row and
+// column.
 std::vector<HistoryRow> read_history(const std::string& path, const std::vector<std::string>& parameters,
-                                     int n, bool& dropped_partial);
+                                     int n, bool& dropped_partial, long* complete_bytes = nullptr);
 
 // Appends rows, flushing each, so an interrupted run loses at most the row being written.
 class HistoryWriter {

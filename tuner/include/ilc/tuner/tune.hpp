@@ -26,7 +26,8 @@ struct ToleranceCheck {
   double rtol = 0.0, rtol_check = 0.0;
   double objective = 0.0, objective_check = 0.0;
   double change = 0.0;  // |check - objective| / objective
-  bool passed = false;  // change <= 5%
+  bool status_changed = false;  // ok / infeasible / failed differs between the two tolerances
+  bool passed = false;  // change <= 5% and the same status
 };
 
 struct TuneResult {
