@@ -17,6 +17,7 @@ add_library(ilc_lib
   src/control/closed_loop.cpp
   src/plant/disturbance.cpp
   src/plant/cvodes_plant.cpp
+  src/plant/rk4_plant.cpp
   src/sim/scenario.cpp
   src/sim/scenario_yaml.cpp
   src/sim/draws.cpp

@@ -218,3 +218,16 @@ BOOST_AUTO_TEST_CASE(explicit_draws_are_validated_and_used) {
     return std::string(e.what()).find("run.draws") != std::string::npos;
   });
 }
+
+// The fixed-step comparison plant (solver.method: rk4): its step must divide the grid step.
+BOOST_AUTO_TEST_CASE(rk4_method) {
+  const std::string rtol = "  rtol: 1.0e-7";
+  const Scenario s = parse_scenario(paper_with(rtol, "  method: rk4\n  rk4_step: 0.00025\n" + rtol), "rk4.yaml");
+  BOOST_TEST((s.solver.method == SolverOptions::Method::kRk4));
+  BOOST_TEST(s.solver.rk4_step == 0.00025);
+  BOOST_TEST(scenario_to_yaml(parse_scenario(scenario_to_yaml(s), "again")) == scenario_to_yaml(s));
+  expect_refused(paper_with(rtol, "  method: rk4\n  rk4_step: 0.0003\n" + rtol),
+                 "solver.rk4_step = 3e-04: must divide time.grid_step into a whole number of steps");
+  expect_refused(paper_with(rtol, "  method: rk4\n" + rtol), "solver.rk4_step = 0: must be > 0");
+  expect_refused(paper_with(rtol, "  method: euler\n" + rtol), "solver.method = 'euler': must be one of bdf, rk4");
+}

@@ -12,6 +12,7 @@
 #include "ilc/core/types.hpp"
 #include "ilc/plant/cvodes_plant.hpp"
 #include "ilc/plant/ode_system.hpp"
+#include "ilc/plant/rk4_plant.hpp"
 #include "test_support.hpp"
 
 namespace {
@@ -61,7 +62,7 @@ struct Sample {
   std::vector<double> x, q;
 };
 
-std::vector<Sample> run(ilc::CvodesPlant& plant, ilc::OdeSystem& sys, const std::vector<double>& x0,
+std::vector<Sample> run(ilc::Plant& plant, ilc::OdeSystem& sys, const std::vector<double>& x0,
                         const std::vector<double>& grid) {
   std::vector<Sample> out;
   const int nx = sys.state_dim(), nq = sys.quad_dim();
@@ -294,4 +295,51 @@ BOOST_AUTO_TEST_CASE(bad_arguments_throw_solver_error) {
   BOOST_CHECK_THROW(wrong_quad.integrate(osc, x0, {0.0, 1.0}, ignore), ilc::SolverError);
   ilc::CvodesPlant plant(2, 3, ilc::SolverOptions{});
   BOOST_CHECK_THROW(plant.integrate(osc, x0, {0.0}, ignore), ilc::SolverError);
+}
+
+// RK4 (the comparison plant of bench/peers) on the oscillator: fourth order. Its global error at
+// t = 4 against the exact solution falls by 2^4 = 16 when the step halves; between 1/40 and
+// 1/80 s the ratio is measured 15.9-16.1, so [14, 18] checks the order and tolerates the
+// pre-asymptotic part. The quadratures are integrated on the same stages: the same order. Steps
+// and evaluations are counted exactly: 4 evaluations per step.
+BOOST_AUTO_TEST_CASE(rk4_plant_is_fourth_order) {
+  Oscillator osc(0.1, 3.0);
+  std::vector<double> grid;
+  for (int i = 0; i <= 40; ++i) grid.push_back(0.1 * i);
+  const std::vector<double> x0{1.0, -0.5};
+  double ex[2], eq[3];
+  osc.exact(0.0, 1.0, -0.5, 4.0, ex, eq);
+  double err[2];
+  for (int r = 0; r < 2; ++r) {
+    ilc::SolverOptions o;
+    o.method = ilc::SolverOptions::Method::kRk4;
+    o.rk4_step = r == 0 ? 0.1 / 4 : 0.1 / 8;
+    ilc::Rk4Plant plant(2, 3, o);
+    const auto out = run(plant, osc, x0, grid);
+    BOOST_REQUIRE_EQUAL(out.size(), grid.size());
+    BOOST_TEST(out.back().t == 4.0);
+    BOOST_REQUIRE_EQUAL(out.back().q.size(), 3u);
+    err[r] = std::max({std::abs(out.back().x[0] - ex[0]), std::abs(out.back().x[1] - ex[1]),
+                       std::abs(out.back().q[0] - eq[0]), std::abs(out.back().q[1] - eq[1])});
+    const long steps = 40L * (r == 0 ? 4 : 8);
+    BOOST_TEST(plant.stats().steps == steps);
+    BOOST_TEST(plant.stats().rhs_evals == 4 * steps);
+  }
+  BOOST_TEST(err[0] / err[1] > 14.0);
+  BOOST_TEST(err[0] / err[1] < 18.0);
+  BOOST_TEST(err[1] < 1e-6);
+}
+
+// A non-finite state is an error naming the time, as with CVODES.
+BOOST_AUTO_TEST_CASE(rk4_plant_reports_blow_up) {
+  Oscillator unstable(0.1, 3.0);
+  ilc::SolverOptions o;
+  o.method = ilc::SolverOptions::Method::kRk4;
+  o.rk4_step = 2.0;  // w h = 6: far outside RK4's stability region
+  ilc::Rk4Plant plant(2, 3, o);
+  std::vector<double> grid;
+  for (int i = 0; i <= 2000; ++i) grid.push_back(2.0 * i);
+  BOOST_CHECK_EXCEPTION(run(plant, unstable, {1.0, 0.0}, grid), ilc::SolverError, [](const ilc::SolverError& e) {
+    return std::string(e.what()).find("non-finite") != std::string::npos;
+  });
 }

@@ -31,13 +31,13 @@ SchemeRunner::SchemeRunner(const Scenario& s, Scheme scheme, const RunOptions& o
       opt_(options),
       model_(make_arm(s.arm)),
       loop_(model_, scheme, s.controller, s.disturbance, s.time.t_h, options.quadratures),
-      plant_(2 * model_->dof(), loop_.quad_dim(), s.solver) {
+      plant_(make_plant(2 * model_->dof(), loop_.quad_dim(), s.solver)) {
   const int N = s.time.num_intervals();
   grid_.resize(static_cast<size_t>(N) + 1);
   for (int i = 0; i <= N; ++i) grid_[static_cast<size_t>(i)] = s.time.T * i / N;
   prev_ = LearnedSignals(s.time.T, N, model_->num_params(), model_->dof());  // thetahat_{-1} = 0
   next_ = prev_;
-  plant_.set_deadline(options.deadline);
+  plant_->set_deadline(options.deadline);
 }
 
 IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_signals) {
@@ -85,7 +85,7 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
   std::copy(rec.q0.data(), rec.q0.data() + n, x0.begin());
   std::copy(rec.dq0.data(), rec.dq0.data() + n, x0.begin() + n);
 
-  plant_.integrate(loop_, x0.data(), grid_, [&](int i, double t, const double* x, const double* q) {
+  plant_->integrate(loop_, x0.data(), grid_, [&](int i, double t, const double* x, const double* q) {
     for (int c = 0; c < 2 * n; ++c)
       if (!std::isfinite(x[c]))
         throw SolverError("the state became non-finite at t = " + std::to_string(t) +
@@ -150,7 +150,7 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
   rec.rms_tau = (rec.rms_tau / rows).cwiseSqrt();
   rec.rms_q_err = (rec.rms_q_err / std::max(rows_th, 1)).cwiseSqrt();
   rec.rms_dq_err = (rec.rms_dq_err / std::max(rows_th, 1)).cwiseSqrt();
-  rec.stats = plant_.stats();
+  rec.stats = plant_->stats();
   rec.signals = sig;
   rec.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

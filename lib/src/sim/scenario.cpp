@@ -173,6 +173,12 @@ void validate(const Scenario& s) {
          "gives more than " + std::to_string(kMaxGridIntervals) + " grid intervals over time.T");
 
   const SolverOptions& o = s.solver;
+  if (o.method == SolverOptions::Method::kRk4) {
+    positive("solver.rk4_step", o.rk4_step);
+    const double m = t.grid_step / o.rk4_step;
+    if (std::abs(m - std::round(m)) > 1e-9 * m || std::round(m) < 1)
+      fail("solver.rk4_step", o.rk4_step, "must divide time.grid_step into a whole number of steps");
+  }
   positive("solver.rtol", o.rtol);
   if (!(o.rtol < 1)) fail("solver.rtol", o.rtol, "must be < 1");
   positive("solver.atol", o.atol);

@@ -300,7 +300,11 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
 
     if (top.has("solver")) {
       const Field o = top.at("solver");
-      o.map_with({"rtol", "atol", "max_step", "max_steps", "max_order"});
+      o.map_with({"method", "rk4_step", "rtol", "atol", "max_step", "max_steps", "max_order"});
+      if (o.has("method"))
+        s.solver.method = o.at("method").choice({"bdf", "rk4"}) == "bdf" ? SolverOptions::Method::kBdf
+                                                                      : SolverOptions::Method::kRk4;
+      if (o.has("rk4_step")) s.solver.rk4_step = o.at("rk4_step").num();
       if (o.has("rtol")) s.solver.rtol = o.at("rtol").num();
       if (o.has("atol")) s.solver.atol = o.at("atol").num();
       if (o.has("max_step")) s.solver.max_step = o.at("max_step").num();
@@ -439,6 +443,10 @@ std::string scenario_to_yaml(const Scenario& s, const std::string& comment) {
   r["time"]["T"] = s.time.T;
   r["time"]["t_h"] = s.time.t_h;
   r["time"]["grid_step"] = s.time.grid_step;
+  if (s.solver.method == SolverOptions::Method::kRk4) {  // absent: bdf, the toolkit's plant
+    r["solver"]["method"] = "rk4";
+    r["solver"]["rk4_step"] = s.solver.rk4_step;
+  }
   r["solver"]["rtol"] = s.solver.rtol;
   r["solver"]["atol"] = s.solver.atol;
   r["solver"]["max_step"] = s.solver.max_step;

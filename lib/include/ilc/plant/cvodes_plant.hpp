@@ -15,6 +15,10 @@
 namespace ilc {
 
 struct SolverOptions {
+  // kBdf: CVODES, adaptive (the toolkit's plant). kRk4: classical fixed-step Runge-Kutta, the
+  // integrator most papers use; only for comparisons (bench/peers), it has no error control.
+  enum class Method { kBdf, kRk4 } method = Method::kBdf;
+  double rk4_step = 0.0;   // s, kRk4's step; must divide the grid step
   double rtol = 1e-7;      // relative tolerance (states and quadratures)
   double atol = 1e-9;      // absolute tolerance, every component
   double max_step = 0.0;   // 0: no limit
@@ -27,31 +31,41 @@ struct SolverStats {
   long nonlin_iters = 0, nonlin_conv_fails = 0, jac_evals = 0;
 };
 
-class CvodesPlant {
+// What a plant does: integrate a system over a grid, sampling it at every grid point.
+class Plant {
  public:
-  // sample(i, t_i, x(t_i), q(t_i)) is called once for every grid point, in order; x and q come
-  // from CVODES's dense output between steps, so sampling does not shorten the steps.
+  // sample(i, t_i, x(t_i), q(t_i)) is called once for every grid point, in order.
   using Sampler = std::function<void(int, double, const double*, const double*)>;
+  virtual ~Plant() = default;
+  // Integrates sys from x0 at grid.front() to grid.back(); quadratures start at 0 and are
+  // passed to sample() at every grid point, or, with quad_every_point false, only at the last
+  // one (nullptr before). Throws SolverError on any failure.
+  virtual void integrate(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
+                         const Sampler& sample, bool quad_every_point = true) = 0;
+  virtual SolverStats stats() const = 0;  // of the last integrate()
+  // A wall-clock deadline: integrate() throws SolverError once a step ends after it. Default: none.
+  virtual void set_deadline(std::chrono::steady_clock::time_point deadline) = 0;
+};
 
+// The plant options.method asks for.
+std::unique_ptr<Plant> make_plant(int state_dim, int quad_dim, const SolverOptions& options);
+
+class CvodesPlant : public Plant {
+ public:
+  // x and q passed to the sampler come from CVODES's dense output between steps, so sampling
+  // does not shorten the steps.
   CvodesPlant(int state_dim, int quad_dim, const SolverOptions& options);
-  ~CvodesPlant();
+  ~CvodesPlant() override;
   CvodesPlant(CvodesPlant&&) noexcept;
   CvodesPlant& operator=(CvodesPlant&&) noexcept;
   CvodesPlant(const CvodesPlant&) = delete;
   CvodesPlant& operator=(const CvodesPlant&) = delete;
 
-  // Integrates sys from x0 at grid.front() to grid.back(); quadratures start at 0 and are
-  // passed to sample() at every grid point, or, with quad_every_point false, only at the last
-  // one (nullptr before; dense output of the quadratures costs as much as of the state).
-  // Throws SolverError on any CVODES failure.
+  // Dense output of the quadratures costs as much as of the state: hence quad_every_point.
   void integrate(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
-                 const Sampler& sample, bool quad_every_point = true);
-
-  SolverStats stats() const;  // of the last integrate()
-
-  // A wall-clock deadline: integrate() throws SolverError once a step ends after it (a tuner's
-  // cap on one candidate). Default: none.
-  void set_deadline(std::chrono::steady_clock::time_point deadline);
+                 const Sampler& sample, bool quad_every_point = true) override;
+  SolverStats stats() const override;
+  void set_deadline(std::chrono::steady_clock::time_point deadline) override;
 
  private:
   struct Impl;

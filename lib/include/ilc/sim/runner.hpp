@@ -79,7 +79,7 @@ class SchemeRunner {
   RunOptions opt_;
   std::shared_ptr<const Manipulator> model_;
   ClosedLoop loop_;
-  CvodesPlant plant_;
+  std::unique_ptr<Plant> plant_;
   std::vector<double> grid_;
   LearnedSignals prev_, next_;
 };

@@ -1,0 +1,30 @@
+// Classical fourth-order Runge-Kutta with a fixed step, the integrator most ILC papers use: the
+// comparison plant of bench/peers, so that "adaptive BDF against fixed-step RK4 at equal
+// accuracy" is measured on the same closed loop. The step divides the grid spacing, so every
+// grid point is a step end and is sampled exactly. No error control: accuracy is the user's to
+// check (the benchmark does, against a tight CVODES reference).
+#pragma once
+
+#include <vector>
+
+#include "ilc/plant/cvodes_plant.hpp"
+
+namespace ilc {
+
+class Rk4Plant : public Plant {
+ public:
+  Rk4Plant(int state_dim, int quad_dim, const SolverOptions& options);
+  void integrate(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
+                 const Sampler& sample, bool quad_every_point = true) override;
+  SolverStats stats() const override { return stats_; }
+  void set_deadline(std::chrono::steady_clock::time_point deadline) override { deadline_ = deadline; }
+
+ private:
+  int nx_, nq_;
+  SolverOptions opt_;
+  SolverStats stats_;
+  std::chrono::steady_clock::time_point deadline_ = std::chrono::steady_clock::time_point::max();
+  std::vector<double> x_, q_, k_[4], kq_[4], tmp_;  // work buffers, sized once
+};
+
+}  // namespace ilc
