@@ -6,6 +6,10 @@ add_subdirectory(app)
 add_subdirectory(verify)
 add_subdirectory(tuner)
 
+# The SciPy peer of the benchmarks (bench/peers) computes the same right-hand side as the
+# toolkit: all 400 reference cases (Debian's python3 with python3-scipy and python3-yaml).
+add_test(NAME peers.check_rhs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/peers/check_rhs.py)
+
 # The installed CMake package works for an outside project (find_package(ilc), ilc::ilc).
 add_test(NAME package.find_package
          COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSRC=${CMAKE_CURRENT_SOURCE_DIR}/package

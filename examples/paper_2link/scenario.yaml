@@ -57,6 +57,8 @@ time:
 solver:                   # CVODES BDF, Newton, dense linear solver
   # Measured against rtol 1e-10 (README, "Convergence"): every metric of every iteration within
   # 0.04% at rtol 1e-7 (0.37% at 1e-6, 2.1% at 1e-5). Much smaller errors (tuned gains) need 1e-8.
+  # method: bdf (the default, CVODES) | rk4 (classical fixed-step RK4 with rk4_step, dividing
+  # grid_step; no error control, for comparisons: bench/peers)
   rtol: 1.0e-7
   atol: 1.0e-9
   max_step: 0             # 0: no limit

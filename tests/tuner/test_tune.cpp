@@ -319,7 +319,7 @@ BOOST_AUTO_TEST_CASE(a_loose_tolerance_is_refined) {
   BOOST_TEST(!r.checks.front().passed, "rtol 1e-4 moved the objective by only " << r.checks.front().change);
   BOOST_TEST(r.checks.size() >= 2u);
   BOOST_TEST(r.tuned.solver.rtol < 1e-4);
-  BOOST_TEST(r.tuned.solver.rtol == r.checks.back().rtol);
+  BOOST_TEST(r.tuned.solver.rtol == r.checks.back().rtol_check);  // the tolerance the results are reported at
   BOOST_TEST(read(d / "out/history.csv").find(",polish,") != std::string::npos);
   BOOST_TEST(load_scenario_file(d / "out/tuned.yaml").solver.rtol == r.tuned.solver.rtol);
 }

@@ -392,6 +392,10 @@ TuneResult tune(const Scenario& s_in, const TuneOptions& o) {
   }
 
   res.best_x = best.x;
+  // The results reported, and tuned.yaml, use the check's tolerance: the objective agreed there,
+  // but the per-joint errors converge later (at the paper run's tuned gains, max|q~_1| moves by
+  // 62% from rtol 1e-7 to 1e-10, and by 0.4% from 1e-8).
+  if (!res.checks.empty()) cur = with_tolerance(cur, res.checks.back().rtol_check, cur.solver.atol / 10);
   eval.stage = "final";
   res.best = eval(with_gains(cur, best.x), best.x, train, nullptr);
   res.start = eval(with_gains(cur, res.start_x), res.start_x, train, nullptr);
