@@ -9,6 +9,8 @@ add_subdirectory(tuner)
 # The SciPy peer of the benchmarks (bench/peers) computes the same right-hand side as the
 # toolkit: all 400 reference cases (Debian's python3 with python3-scipy and python3-yaml).
 add_test(NAME peers.check_rhs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/peers/check_rhs.py)
+# ... and the same iterations: both schemes of a short paper scenario at rtol 1e-10, to 1e-6.
+add_test(NAME peers.agreement COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/peers/check_agreement.py $<TARGET_FILE:ilc>)
 
 # The installed CMake package works for an outside project (find_package(ilc), ilc::ilc).
 add_test(NAME package.find_package
