@@ -26,6 +26,7 @@ import csv
 import json
 import os
 import platform
+import shutil
 import statistics
 import subprocess
 import sys
@@ -39,10 +40,11 @@ SCHEMES = ("error-tracking", "initial-rectifying")
 
 def run(cmd):
     """Runs cmd; returns its peak RSS in MiB. Raises on a non-zero exit."""
-    p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    _, status, usage = os.wait4(p.pid, 0)
-    err = p.stderr.read().decode(errors="replace")
-    p.stderr.close()
+    with tempfile.TemporaryFile() as errf:  # a file, not a pipe: a chatty child cannot block
+        p = subprocess.Popen(cmd, stdout=subprocess.DEVNULL, stderr=errf)
+        _, status, usage = os.wait4(p.pid, 0)
+        errf.seek(0)
+        err = errf.read().decode(errors="replace")
     if os.waitstatus_to_exitcode(status) != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed:\n{err[-2000:]}")
     return usage.ru_maxrss / 1024.0
@@ -113,8 +115,8 @@ def main():
     paths = {}
     for name, lines in {"default": [], "reference": []}.items():
         t = text if name == "default" else text.replace("rtol: 1.0e-7", "rtol: 1.0e-10").replace("atol: 1.0e-9", "atol: 1.0e-12")
-        if name == "reference":
-            assert "rtol: 1.0e-10" in t and "atol: 1.0e-12" in t
+        if name == "reference" and not ("rtol: 1.0e-10" in t and "atol: 1.0e-12" in t):
+            sys.exit("bench_peers: the paper scenario's solver lines changed: cannot make the reference")
         paths[name] = os.path.join(tmp, name + ".yaml")
         with open(paths[name], "w") as f:
             f.write(t)
@@ -143,6 +145,9 @@ def main():
         if err <= tk_err:
             chosen = (ms, y)
             break
+    notes = []
+    if not chosen:
+        notes.append(f"RK4: no step down to 1/16 ms reached the toolkit's error {tk_err:.2e}; no RK4 row")
     if chosen:
         print(f"bench_peers: RK4 at {chosen[0]} ms, {a.runs} runs ...", file=sys.stderr)
         rows[f"RK4, fixed step {chosen[0]} ms (toolkit loop)"] = [
@@ -164,11 +169,12 @@ def main():
         agree = rel(m, tk_m)
         err = rel(m, ref)
         wk = max(agree, key=agree.get)
-        table.append(f"| {name} | {len(rs)} | {med:.3f} s ({min(walls):.3f}-{max(walls):.3f}) | {med / base:.1f} | "
-                     f"{rs[0]['rhs']:,} | {max(r['mem'] for r in rs):.1f} MiB | {agree[wk]:.2e} ({wk}) | {max(err.values()):.2e} |")
+        agreement = "" if rs is tk else f"{agree[wk]:.2e} ({wk})"
+        table.append(f"| {name} | {len(rs)} | {med:.3f} s ({min(walls):.3f}-{max(walls):.3f}) | {med / base:.2f} | "
+                     f"{rs[0]['rhs']:,} | {max(r['mem'] for r in rs):.1f} MiB | {agreement} | {max(err.values()):.2e} |")
         out["rows"][name] = {"walls": walls, "median": med, "ratio": med / base, "rhs": rs[0]["rhs"],
                              "peak_mib": max(r["mem"] for r in rs), "agreement": agree, "error": err}
-    text_out = "\n".join(table) + "\n"
+    text_out = "\n".join(table + [""] + notes) + "\n"
     print(text_out)
     os.makedirs(a.out, exist_ok=True)
     for name, content in (("table.md", text_out), ("bench.json", json.dumps(out, indent=2) + "\n")):
@@ -176,6 +182,7 @@ def main():
         with open(p + ".tmp", "w") as f:
             f.write(content)
         os.replace(p + ".tmp", p)
+    shutil.rmtree(tmp, ignore_errors=True)
 
 
 if __name__ == "__main__":

@@ -14,7 +14,7 @@ default rtol 1e-7 the solver error alone reaches 4e-5, too close to a meaningful
 import csv
 import json
 import os
-import re
+import shutil
 import subprocess
 import sys
 import tempfile
@@ -54,13 +54,16 @@ def main(ilc):
             for key in ("max_abs_q_err", "max_abs_dq_err", "max_abs_tau"):
                 pairs += [(f"{key}_{j + 1}", v, row[f"{key}_{j + 1}"]) for j, v in enumerate(rec[key])]
             for name, a, b in pairs:
-                rel = abs(a - float(b)) / abs(float(b))
+                rel = abs(a - float(b)) / abs(float(b)) if float(b) != 0 else abs(a)
                 count += 1
-                if rel > worst:
+                if not rel <= worst:  # a NaN counts as the worst
+                    if not rel == rel:
+                        rel = float("inf")
                     worst, where = rel, f"{scheme} k = {rec['k']} {name}"
     if count != 2 * 4 * 7:
         sys.exit(f"check_agreement: compared {count} values, expected {2 * 4 * 7}")
     print(f"check_agreement: {count} values, worst relative difference {worst:.2e} ({where}), tolerance {TOL:g}")
+    shutil.rmtree(tmp, ignore_errors=True)
     return 0 if worst <= TOL else 1
 
 

@@ -218,7 +218,7 @@ std::string summary_json(const Scenario& s, const TuneResult& r, const TuneOptio
   }
   json checks = json::array();
   for (const auto& c : r.checks)
-    checks.push_back({{"rtol", c.rtol}, {"rtol_check", c.rtol_check}, {"objective", num(c.objective)},
+    checks.push_back({{"rtol", c.rtol}, {"rtol_check", c.rtol_check}, {"atol_check", c.atol_check}, {"objective", num(c.objective)},
                       {"objective_check", num(c.objective_check)}, {"change", num(c.change)},
                       {"status_changed", c.status_changed},
                       {"passed", c.passed}});
@@ -285,6 +285,9 @@ TuneResult tune(const Scenario& s_in, const TuneOptions& o) {
     throw InputError("scenario: tuning.parameters: missing: the scenario names no gains to tune "
                      "(see examples/paper_2link/scenario.yaml, section tuning)");
   validate(s);
+  if (s.solver.method != SolverOptions::Method::kBdf)
+    throw InputError("scenario: solver.method = rk4: ilc tune needs the error-controlled plant (bdf) for its "
+                     "tolerance check; rk4 is for comparisons (bench/peers)");
   opt::check_algorithm(s.tuning.algorithm, "tuning.algorithm (--algorithm)");
   {
     const Vec x0 = gains_of(s);
@@ -369,6 +372,7 @@ TuneResult tune(const Scenario& s_in, const TuneOptions& o) {
     ToleranceCheck c;
     c.rtol = cur.solver.rtol;
     c.rtol_check = c.rtol / 10;
+    c.atol_check = cur.solver.atol / 10;
     eval.stage = "check";
     const Scenario tight = with_tolerance(cur, cur.solver.rtol / 10, cur.solver.atol / 10);
     const CandidateResult at = eval(with_gains(cur, best.x), best.x, train, nullptr);
@@ -395,7 +399,7 @@ TuneResult tune(const Scenario& s_in, const TuneOptions& o) {
   // The results reported, and tuned.yaml, use the check's tolerance: the objective agreed there,
   // but the per-joint errors converge later (at the paper run's tuned gains, max|q~_1| moves by
   // 62% from rtol 1e-7 to 1e-10, and by 0.4% from 1e-8).
-  if (!res.checks.empty()) cur = with_tolerance(cur, res.checks.back().rtol_check, cur.solver.atol / 10);
+  if (!res.checks.empty()) cur = with_tolerance(cur, res.checks.back().rtol_check, res.checks.back().atol_check);
   eval.stage = "final";
   res.best = eval(with_gains(cur, best.x), best.x, train, nullptr);
   res.start = eval(with_gains(cur, res.start_x), res.start_x, train, nullptr);
@@ -425,7 +429,9 @@ TuneResult tune(const Scenario& s_in, const TuneOptions& o) {
          << "): " << short_num(res.holdout_start->objective) << " at the start, "
          << short_num(res.holdout_best->objective) << " tuned";
   head << ".\nrun.seed is the first held-out seed: `ilc verify tuned.yaml --draws " << hold.count
-       << "` checks exactly the held-out draws.\nsolver.rtol is the tolerance the tolerance check accepted.";
+       << "` checks exactly the held-out draws.\nsolver.rtol and atol are those of the last tolerance check ("
+       << (res.checks.empty() ? "none ran" : res.checks.back().passed ? "passed" : "not passed: see summary.json")
+       << "); every figure above is at them.";
   write_file_atomic((dir / "tuned.yaml").string(), scenario_to_yaml(res.tuned, head.str()));
   write_file_atomic((dir / "summary.json").string(), summary_json(s, res, o, train, hold));
   if (o.plots && gnuplot_available()) {

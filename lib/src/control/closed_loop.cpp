@@ -118,6 +118,10 @@ int ClosedLoop::rhs(double t, const double* x, double* xdot) {
 
 int ClosedLoop::quad_rhs(double t, const double* x, double* qdot) {
   evaluate(t, x);
+  return quad_rhs_at_last_rhs(t, x, qdot);
+}
+
+int ClosedLoop::quad_rhs_at_last_rhs(double, const double*, double* qdot) {
   qdot[0] = (p_.theta - theta_true_).squaredNorm();
   qdot[1] = (dist_.bound - p_.dhat).squaredNorm();
   qdot[2] = p_.s_phi.squaredNorm();

@@ -1,5 +1,6 @@
 #include "ilc/plant/rk4_plant.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -29,7 +30,7 @@ void Rk4Plant::integrate(OdeSystem& sys, const double* x0, const std::vector<dou
     ++stats_.rhs_evals;
     if (sys.rhs(t, x, k_[s].data()) != 0)
       throw SolverError("RK4: the right-hand side failed at t = " + std::to_string(t) + " (non-finite state?)");
-    if (nq_ > 0) sys.quad_rhs(t, x, kq_[s].data());
+    if (nq_ > 0) sys.quad_rhs_at_last_rhs(t, x, kq_[s].data());
   };
   const int n = static_cast<int>(grid.size());
   sample(0, grid[0], x_.data(), nq_ > 0 && quad_every_point ? q_.data() : nullptr);
@@ -48,7 +49,9 @@ void Rk4Plant::integrate(OdeSystem& sys, const double* x0, const std::vector<dou
       f(t + h, tmp_.data(), 3);
       for (int c = 0; c < nx_; ++c) x_[c] += h / 6 * (k_[0][c] + 2 * k_[1][c] + 2 * k_[2][c] + k_[3][c]);
       for (int c = 0; c < nq_; ++c) q_[c] += h / 6 * (kq_[0][c] + 2 * kq_[1][c] + 2 * kq_[2][c] + kq_[3][c]);
-      ++stats_.steps;
+      if (++stats_.steps > opt_.max_steps)
+        throw SolverError("RK4 took more than solver.max_steps = " + std::to_string(opt_.max_steps) +
+                          " steps and reached only t = " + std::to_string(t + h));
     }
     for (int c = 0; c < nx_; ++c)
       if (!std::isfinite(x_[c])) throw SolverError("RK4: the state became non-finite at t = " + std::to_string(t1));

@@ -274,6 +274,7 @@ Scenario refined(const Scenario& s) {
   r.solver.rtol /= 10;
   r.solver.atol /= 10;
   r.time.grid_step /= 2;
+  r.solver.rk4_step /= 2;  // rk4 has no tolerance: its refinement is the step
   return r;
 }
 

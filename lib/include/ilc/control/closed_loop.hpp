@@ -90,6 +90,7 @@ class ClosedLoop final : public OdeSystem {
   int quad_dim() const override { return quadratures_ ? kNumQuad : 0; }
   int rhs(double t, const double* x, double* xdot) override;
   int quad_rhs(double t, const double* x, double* qdot) override;
+  int quad_rhs_at_last_rhs(double t, const double* x, double* qdot) override;
 
   const Manipulator& model() const { return *model_; }
   Scheme scheme() const { return scheme_; }

@@ -16,6 +16,9 @@ class OdeSystem {
   virtual int quad_dim() const { return 0; }
   virtual int rhs(double t, const double* x, double* xdot) = 0;
   virtual int quad_rhs(double /*t*/, const double* /*x*/, double* /*qdot*/) { return 0; }
+  // The quadratures at the (t, x) of the last rhs() call: a system that keeps its evaluation
+  // (the closed loop) skips recomputing it. For a plant that calls both at every stage (RK4).
+  virtual int quad_rhs_at_last_rhs(double t, const double* x, double* qdot) { return quad_rhs(t, x, qdot); }
 };
 
 }  // namespace ilc

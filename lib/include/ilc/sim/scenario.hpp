@@ -77,8 +77,8 @@ std::shared_ptr<const Manipulator> make_arm(const ArmSpec& spec);
 // The iterations whose signals are stored (scenario's list, or the last two).
 std::vector<int> stored_iterations(const Scenario& s);
 
-// The same scenario with rtol and atol ten times tighter and half the grid spacing: the
-// convergence check the README reports and the verifier uses.
+// The same scenario with rtol and atol ten times tighter and half the grid spacing (and half the
+// rk4 step): the convergence check the README reports and the verifier uses.
 Scenario refined(const Scenario& s);
 
 }  // namespace ilc

@@ -23,7 +23,7 @@ struct TuneOptions {
 
 // The best point re-evaluated with rtol and atol ten times tighter.
 struct ToleranceCheck {
-  double rtol = 0.0, rtol_check = 0.0;
+  double rtol = 0.0, rtol_check = 0.0, atol_check = 0.0;
   double objective = 0.0, objective_check = 0.0;
   double change = 0.0;  // |check - objective| / objective
   bool status_changed = false;  // ok / infeasible / failed differs between the two tolerances
