@@ -136,6 +136,15 @@ BOOST_AUTO_TEST_CASE(bad_tuning_sections_are_refused) {
   });
   BOOST_TEST(!fs::exists(d / "out"));  // refused before the output folder is made
 
+  // The fixed-step comparison plant has no tolerance for the check to tighten.
+  s = small();
+  s.solver.method = SolverOptions::Method::kRk4;
+  s.solver.rk4_step = 0.0005;
+  BOOST_CHECK_EXCEPTION(tune(s, quiet(d / "out")), InputError, [](const InputError& e) {
+    return std::string(e.what()).find("solver.method = rk4: ilc tune needs the error-controlled plant") !=
+           std::string::npos;
+  });
+
   // The start (the controller's gains) must lie in the box; only the tuner asks for that, so a
   // user may simulate other gains with the same tuning section.
   s = small();
