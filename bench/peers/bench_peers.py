@@ -16,7 +16,10 @@ process start-up; peak memory is each process's maximum resident set; right-hand
 evaluations include those of the finite-difference Jacobians on both sides.
 
     sh bench/peers/setup.sh && python3 bench/peers/bench_peers.py [--build build] [--runs 5]
-        [--scipy-runs 2] [--out results/peers]
+        [--scipy-runs 2] [--scenario FILE] [--out results/peers]
+
+--scenario runs the same comparison on another scenario whose solver section has the paper
+scenario's rtol/atol lines (e.g. an `ilc tune` output's tuned.yaml); --scipy-runs 0 leaves SciPy out.
 
 Writes OUT/table.md and OUT/bench.json (atomically) and prints the table.
 """
@@ -26,6 +29,7 @@ import csv
 import json
 import os
 import platform
+import re
 import shutil
 import statistics
 import subprocess
@@ -104,19 +108,23 @@ def main():
     ap.add_argument("--build", default=os.path.join(ROOT, "build"))
     ap.add_argument("--runs", type=int, default=5)
     ap.add_argument("--scipy-runs", type=int, default=2)
+    ap.add_argument("--scenario", default=SCENARIO)
     ap.add_argument("--out", default=os.path.join(ROOT, "results", "peers"))
     a = ap.parse_args()
     ilc = os.path.join(a.build, "app", "ilc")
     if not os.access(ilc, os.X_OK):
         sys.exit(f"bench_peers: {ilc} not found: build first (bash scripts/bootstrap.sh test)")
-    with open(SCENARIO) as f:
+    with open(a.scenario) as f:
         text = f.read()
+    # The reference is the scenario at rtol 1e-10, atol 1e-12, whatever its own tolerances.
+    ref_text, nr = re.subn(r"(?m)^  rtol: .*$", "  rtol: 1.0e-10", text)
+    ref_text, na = re.subn(r"(?m)^  atol: .*$", "  atol: 1.0e-12", ref_text)
+    if nr != 1 or na != 1:
+        sys.exit(f"bench_peers: {a.scenario}: needs exactly one '  rtol:' and one '  atol:' line in its solver section")
     tmp = tempfile.mkdtemp(prefix="ilc_peers_")
     paths = {}
     for name, lines in {"default": [], "reference": []}.items():
-        t = text if name == "default" else text.replace("rtol: 1.0e-7", "rtol: 1.0e-10").replace("atol: 1.0e-9", "atol: 1.0e-12")
-        if name == "reference" and not ("rtol: 1.0e-10" in t and "atol: 1.0e-12" in t):
-            sys.exit("bench_peers: the paper scenario's solver lines changed: cannot make the reference")
+        t = text if name == "default" else ref_text
         paths[name] = os.path.join(tmp, name + ".yaml")
         with open(paths[name], "w") as f:
             f.write(t)
@@ -127,11 +135,13 @@ def main():
     print(f"bench_peers: toolkit, {a.runs} runs ...", file=sys.stderr)
     tk = [toolkit(ilc, paths["default"], os.path.join(tmp, f"tk{r}")) for r in range(a.runs)]
     draws = os.path.join(tmp, "tk0", "draws.csv")
-    rows["toolkit (CVODES BDF, rtol 1e-7)"] = tk
+    rtol = re.search(r"(?m)^  rtol: (.*)$", text).group(1).strip()
+    rows[f"toolkit (CVODES BDF, rtol {float(rtol):g})"] = tk
     tk_err = max(rel(metrics(tk[0]["final"]), ref).values())
 
     chosen = None
-    for ms in (1.0, 0.5, 0.25, 0.125, 0.0625):
+    notes = [f"toolkit: worst final-metric error {tk_err:.2e} against rtol 1e-10"]
+    for ms in (1.0, 0.5, 0.25, 0.125, 0.0625, 0.03125):
         y = os.path.join(tmp, f"rk4_{ms}.yaml")
         with open(y, "w") as f:
             f.write(scenario_with(text, ["method: rk4", f"rk4_step: {ms / 1000!r}"]))
@@ -139,22 +149,23 @@ def main():
             r = toolkit(ilc, y, os.path.join(tmp, f"rk4_{ms}_probe"))
         except RuntimeError as e:
             print(f"bench_peers: RK4 at {ms} ms failed: {str(e).splitlines()[-1]}", file=sys.stderr)
+            notes.append(f"RK4 probe at {ms} ms: failed ({str(e).splitlines()[-1][:100]})")
             continue
         err = max(rel(metrics(r["final"]), ref).values())
         print(f"bench_peers: RK4 at {ms} ms: worst final-metric error {err:.2e} (toolkit {tk_err:.2e})", file=sys.stderr)
+        notes.append(f"RK4 probe at {ms} ms: worst final-metric error {err:.2e}, {r['wall']:.3f} s")
         if err <= tk_err:
             chosen = (ms, y)
             break
-    notes = []
     if not chosen:
-        notes.append(f"RK4: no step down to 1/16 ms reached the toolkit's error {tk_err:.2e}; no RK4 row")
+        notes.append(f"RK4: no step down to 1/32 ms reached the toolkit's error {tk_err:.2e}; no RK4 row")
     if chosen:
         print(f"bench_peers: RK4 at {chosen[0]} ms, {a.runs} runs ...", file=sys.stderr)
         rows[f"RK4, fixed step {chosen[0]} ms (toolkit loop)"] = [
             toolkit(ilc, chosen[1], os.path.join(tmp, f"rk4run{r}")) for r in range(a.runs)]
-    for method in ("LSODA", "BDF"):
+    for method in ("LSODA", "BDF") if a.scipy_runs > 0 else ():
         print(f"bench_peers: SciPy solve_ivp {method}, {a.scipy_runs} runs ...", file=sys.stderr)
-        rows[f"SciPy solve_ivp {method}, rtol 1e-7"] = [
+        rows[f"SciPy solve_ivp {method}, rtol {float(rtol):g}"] = [
             peer(paths["default"], draws, method, os.path.join(tmp, f"{method}{r}.json")) for r in range(a.scipy_runs)]
 
     base = statistics.median(r["wall"] for r in tk)
