@@ -57,8 +57,8 @@ time:
 solver:                   # CVODES BDF, Newton, dense linear solver
   # Measured against rtol 1e-10 (README, "Convergence"): every metric of every iteration within
   # 0.04% at rtol 1e-7 (0.37% at 1e-6, 2.1% at 1e-5). Much smaller errors (tuned gains) need 1e-8.
-  # method: bdf (the default, CVODES) | rk4 (classical fixed-step RK4 with rk4_step, dividing
-  # grid_step; no error control, for comparisons: bench/peers)
+  # method: bdf (the default, CVODES) | rk4 (classical fixed-step RK4 with rk4_step in s, no
+  # default, dividing grid_step; no error control: for comparisons, bench/peers; ilc tune refuses it)
   rtol: 1.0e-7
   atol: 1.0e-9
   max_step: 0             # 0: no limit
@@ -77,7 +77,7 @@ limits:                   # what the arm can do, over every iteration of every d
   torque: [23, 8.2]       # N m
   # max |tau_j(t_i+1) - tau_j(t_i)| / grid_step. Absent: 2 pi 50 Hz x torque (a full-scale 50 Hz
   # sinusoid, what a servo with a 50 Hz torque bandwidth can follow). The paper run is tuned
-  # with it off; README, "Tuning", reports the run with the default on.
+  # with it off; README, "Tuning gains", reports the run with the default on.
   torque_rate: off
   # torque_rms: [..]      # RMS of tau_j over one iteration, N m (motor heating); absent: none
 
@@ -90,7 +90,7 @@ tuning:                   # ilc tune: the searched gains (the rest stay as above
     phi:    {lower: 1.0e-6, upper: 0.01}
   objective: tracking     # tracking | bound-ratio (max(max|q~|/(phi/alpha), max|dq~|/(2 phi)), worst draw and joint)
   error: {measure: max, joints: worst, velocity_weight: 0}   # max_j max_{[t_h,T]} |q~_j| at the final iteration
-  aggregate: mean         # over the draws: mean | worst | quantile
+  aggregate: mean         # over the draws: mean | worst | quantile (bound-ratio: always worst)
   quantile: 0.9           # for aggregate: quantile, nearest rank: the smallest value >= ceil(p N) draws' values
   draws: 4                # training draws: seeds run.seed .. run.seed+3, the same for every candidate
   holdout_draws: 8        # never seen by the search: the seeds after the training ones
