@@ -13,15 +13,9 @@
 #include "ilc/sim/runner.hpp"
 #include "ilc/sim/scenario_yaml.hpp"
 
-using namespace ilc;
+#include "median.hpp"
 
-namespace {
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
-}  // namespace
+using namespace ilc;
 
 int main(int argc, char** argv) {
   const int R = argc > 1 ? std::max(1, std::atoi(argv[1])) : 7;

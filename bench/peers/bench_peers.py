@@ -123,8 +123,7 @@ def main():
         sys.exit(f"bench_peers: {a.scenario}: needs exactly one '  rtol:' and one '  atol:' line in its solver section")
     tmp = tempfile.mkdtemp(prefix="ilc_peers_")
     paths = {}
-    for name, lines in {"default": [], "reference": []}.items():
-        t = text if name == "default" else ref_text
+    for name, t in (("default", text), ("reference", ref_text)):
         paths[name] = os.path.join(tmp, name + ".yaml")
         with open(paths[name], "w") as f:
             f.write(t)

@@ -100,7 +100,6 @@ BOOST_AUTO_TEST_CASE(respects_bounds) {
 // feasible one), so 2e-3 is the accuracy of the searches, not of the formulation.
 BOOST_AUTO_TEST_CASE(respects_constraints) {
   for (const char* a : {"LN_COBYLA", "LN_SBPLX", "GN_ISRES", "GN_DIRECT_L+LN_SBPLX"}) {
-    int infeasible_best = 0;
     auto f = [&](const Vec& x) {
       Evaluation e;
       e.f = std::pow(x[0] - 2, 2) + std::pow(x[1] - 2, 2);
@@ -117,7 +116,6 @@ BOOST_AUTO_TEST_CASE(respects_constraints) {
     BOOST_TEST(r.best.g[0] <= 0);
     BOOST_TEST(std::abs(r.x[0] - 1) < (std::string(a) == "GN_ISRES" ? 3e-2 : 2e-3));
     BOOST_TEST(std::abs(r.x[1] - 1) < (std::string(a) == "GN_ISRES" ? 3e-2 : 2e-3));
-    (void)infeasible_best;
   }
 }
 

@@ -16,11 +16,7 @@ namespace ilc::tuner {
 namespace {
 
 double& gain_ref(Gains& g, const std::string& name) {
-  if (name == "mu") return g.mu;
-  if (name == "gamma1") return g.gamma1;
-  if (name == "gamma2") return g.gamma2;
-  if (name == "alpha") return g.alpha;
-  if (name == "phi") return g.phi;
+  if (double* v = tunable_gain(g, name)) return *v;
   throw InputError("tuning.parameters." + name + ": unknown parameter");
 }
 

@@ -85,7 +85,6 @@ class Evaluator {
         throw InputError("--resume: evaluation " + std::to_string(count_) + " of history.csv (stage " + h.stage +
                          ") is not the point this run evaluates (stage " + row.stage +
                          "): the interrupted run was made with another setup or stopped on wall time");
-      ++replayed_;
     }
     if (seen != memo_.end()) {  // the same point, tolerance and draws: the same result
       result = seen->second.second;
@@ -117,9 +116,6 @@ class Evaluator {
     return result;
   }
 
-  int simulated() const { return simulated_; }
-  int replayed() const { return replayed_; }
-
  private:
   void report(const HistoryRow& row) {
     if (!o_.progress) return;
@@ -145,7 +141,7 @@ class Evaluator {
   TuneResult& res_;
   Clock::time_point start_;
   std::map<std::string, std::pair<int, CandidateResult>> memo_;  // key -> (first evaluation, result)
-  int count_ = 0, simulated_ = 0, replayed_ = 0;
+  int count_ = 0, simulated_ = 0;
   double sim_seconds_ = 0.0, best_ = HUGE_VAL, last_line_ = -1e9;
   std::string last_stage_;
 };

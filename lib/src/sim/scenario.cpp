@@ -75,8 +75,18 @@ void validate_limits_and_tuning(const Scenario& s) {
 
 }  // namespace
 
+double* tunable_gain(Gains& g, const std::string& name) {
+  if (name == "mu") return &g.mu;
+  if (name == "gamma1") return &g.gamma1;
+  if (name == "gamma2") return &g.gamma2;
+  if (name == "alpha") return &g.alpha;
+  if (name == "phi") return &g.phi;
+  return nullptr;
+}
+
 bool is_tunable_gain(const std::string& name) {
-  return name == "mu" || name == "gamma1" || name == "gamma2" || name == "alpha" || name == "phi";
+  Gains g;
+  return tunable_gain(g, name) != nullptr;
 }
 
 std::string to_string(TuningObjective o) {

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "ilc/control/adaptive_law.hpp"
 #include "ilc/core/types.hpp"
 
 namespace ilc {
@@ -55,7 +56,9 @@ struct TuningSpec {
   double local_fraction = 0.3;   // share of max_evals given to the local polish of GLOBAL+LOCAL
 };
 
-bool is_tunable_gain(const std::string& name);  // mu, gamma1, gamma2, alpha, phi
+// The gain a tuned parameter names (mu, gamma1, gamma2, alpha, phi); nullptr for another name.
+double* tunable_gain(Gains& g, const std::string& name);
+bool is_tunable_gain(const std::string& name);
 std::string to_string(TuningObjective o);       // tracking | bound-ratio
 
 }  // namespace ilc
