@@ -2,6 +2,7 @@
 #include <CLI/CLI.hpp>
 #include <iostream>
 
+#include "identify.hpp"
 #include "simulate.hpp"
 #include "tune.hpp"
 #include "verify.hpp"
@@ -120,6 +121,52 @@ int main(int argc, char** argv) {
               "the one the uninterrupted run would have reached (not with a wall-time limit, tuning.max_seconds)");
   t->add_flag("!--no-plots", tun.plots, "Do not make convergence.png and tuned_simulation/ (gnuplot is then not needed)");
 
+  ilc::app::IdentifyCliOptions idf;
+  idf.command_line = sim.command_line;
+  CLI::App* d = app.add_subcommand(
+      "identify",
+      "Identify the arm's parameters theta (Property 2) with Ceres: inverse-dynamics least squares\n"
+      "and output error (Jacobian from CVODES sensitivities), from synthetic data of the scenario's\n"
+      "arm (default: the embedded paper scenario) on an excitation designed with NLopt, or from a\n"
+      "user's log. Validates on a record not used for fitting, and runs the error-tracking ILC from\n"
+      "thetahat_{-1} = 0 and warm-started from the estimate. Writes report.json, CSVs and plots.\n"
+      "Exit codes: 0 done, 1 an estimate did not converge, 2 bad input or data, 3 could not complete.");
+  d->add_option("scenario", idf.scenario, "Scenario YAML file (default: the embedded paper scenario)")
+      ->check(CLI::ExistingFile);
+  d->add_option("--data", idf.data,
+                "A log to identify from instead of synthetic data: CSV with header t,q1..qn,tau1..taun[,dq1..dqn],\n"
+                "uniform time steps; the last quarter is kept for validation. Output error then applies the\n"
+                "measured torque open loop (short logs only: the open-loop arm is unstable)")
+      ->check(CLI::ExistingFile);
+  d->add_option("--noise", idf.noise, "Synthetic data: standard deviation of the position noise, rad")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  d->add_option("--torque-noise", idf.torque_noise, "Synthetic data: standard deviation of the torque noise, N m")
+      ->check(CLI::Range(0.0, 1e3))
+      ->capture_default_str();
+  d->add_option("--method", idf.method, "least-squares | output-error | both (output error starts from least squares)")
+      ->check(CLI::IsMember({"least-squares", "output-error", "both"}))
+      ->capture_default_str();
+  d->add_option("--seed", idf.seed, "Seed S of the excitation design and the noise (validation: S + 1)")
+      ->check(CLI::Range(0LL, 9007199254740992LL))
+      ->capture_default_str();
+  d->add_option("--cutoff", idf.cutoff,
+                "Zero-phase Butterworth cutoff, Hz (default: 10 x the excitation's top harmonic for synthetic\n"
+                "data, 20 Hz for a log)");
+  d->add_option("--loss", idf.loss, "Robust loss of least squares: none | huber | cauchy")
+      ->check(CLI::IsMember({"none", "huber", "cauchy"}))
+      ->capture_default_str();
+  d->add_option("--loss-scale", idf.loss_scale, "Where the robust loss starts to down-weight a residual, N m")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  d->add_flag("!--no-compare", idf.compare, "Skip the ILC runs from 0 and warm-started");
+  d->add_option("--ilc-draws", idf.ilc_draws,
+                "Sequences of draws for the ILC comparison: the scenario's run.seed, run.seed + 1, ...")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  d->add_flag("!--no-plots", idf.plots, "Do not make the PNG plots (gnuplot is then not needed)");
+  d->add_option("--out", idf.out, "Output folder (default: results/<scenario name>_identify)");
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -133,5 +180,6 @@ int main(int argc, char** argv) {
   if (s->parsed()) return ilc::app::simulate(sim);
   if (v->parsed()) return ilc::app::verify(ver);
   if (t->parsed()) return ilc::app::tune(tun);
+  if (d->parsed()) return ilc::app::identify(idf);
   return 2;
 }

@@ -8,6 +8,7 @@ configure_file(src/io/version.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/version.cpp" @
 
 add_library(ilc_lib
   src/core/types.cpp
+  src/model/manipulator.cpp
   src/model/planar_2link.cpp
   src/trajectory/reference.cpp
   src/trajectory/desired_error.cpp
@@ -18,6 +19,7 @@ add_library(ilc_lib
   src/plant/disturbance.cpp
   src/plant/cvodes_plant.cpp
   src/plant/rk4_plant.cpp
+  src/plant/arm_ode.cpp
   src/sim/scenario.cpp
   src/sim/scenario_yaml.cpp
   src/sim/draws.cpp

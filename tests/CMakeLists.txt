@@ -5,6 +5,7 @@ add_subdirectory(unit)
 add_subdirectory(app)
 add_subdirectory(verify)
 add_subdirectory(tuner)
+add_subdirectory(identify)
 
 # The SciPy peer of the benchmarks (bench/peers) computes the same right-hand side as the
 # toolkit: all 400 reference cases (Debian's python3 with python3-scipy and python3-yaml).

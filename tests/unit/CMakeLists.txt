@@ -11,7 +11,8 @@ set(ILC_UNIT_TESTS
   test_plant
   test_draws
   test_learned_signals
-  test_closed_loop_cache)
+  test_closed_loop_cache
+  test_sensitivity)
 
 foreach(name IN LISTS ILC_UNIT_TESTS)
   add_executable(unit_${name} ${name}.cpp)

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <unsupported/Eigen/AutoDiff>
+
 namespace ilc {
 
 Planar2Link::Planar2Link(const Planar2LinkParams& p)
@@ -43,18 +45,56 @@ void Planar2Link::gravity(const Trig& tr, Vec& G) const {
   G[1] = p_.m2 * p_.r2 * p_.g * tr.c12;
 }
 
-// (48), corrected: w_z1 = v1' + (g/r1) cos q1 (paper: "cos q2").
+namespace {
+
+// (48), corrected: w_z1 = v1' + (g/r1) cos q1 (paper: "cos q2"). One template for the double
+// regressor and its automatic derivatives; gr = g / r1.
+template <class S>
+void regressor48(const S& c1, const S& c2, const S& s2, const S& c12, const S* dq, const S* v,
+                 const S* dv, double gr, S (&W)[2][3]) {
+  const S g12 = gr * c12;
+  W[0][0] = dv[0] + gr * c1;
+  W[0][1] = dv[0] + dv[1];
+  W[0][2] = 2.0 * dv[0] * c2 + dv[1] * c2 - dq[1] * v[0] * s2 - (dq[0] + dq[1]) * v[1] * s2 + g12;
+  W[1][0] = S(0.0);
+  W[1][1] = W[0][1];
+  W[1][2] = dq[0] * v[0] * s2 + dv[0] * c2 + g12;
+}
+
+}  // namespace
+
 void Planar2Link::regressor(const Trig& tr, const Vec& dq, const Vec& v, const Vec& dv,
                             Mat& W) const {
-  const double gr = p_.g / p_.r1;
-  const double g12 = gr * tr.c12;
-  W(0, 0) = dv[0] + gr * tr.c1;
-  W(0, 1) = dv[0] + dv[1];
-  W(0, 2) = 2.0 * dv[0] * tr.c2 + dv[1] * tr.c2 - dq[1] * v[0] * tr.s2 -
-            (dq[0] + dq[1]) * v[1] * tr.s2 + g12;
-  W(1, 0) = 0.0;
-  W(1, 1) = W(0, 1);
-  W(1, 2) = dq[0] * v[0] * tr.s2 + dv[0] * tr.c2 + g12;
+  const double dqa[2] = {dq[0], dq[1]}, va[2] = {v[0], v[1]}, dva[2] = {dv[0], dv[1]};
+  double w[2][3];
+  regressor48(tr.c1, tr.c2, tr.s2, tr.c12, dqa, va, dva, p_.g / p_.r1, w);
+  for (int i = 0; i < 2; ++i)
+    for (int j = 0; j < 3; ++j) W(i, j) = w[i][j];
+}
+
+void Planar2Link::regressor_partials(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
+                                     const Vec& theta, Mat& Yq, Mat& Ydq, Mat& Yv,
+                                     Mat& Ydv) const {
+  // Seeds: derivative k of input k, in the order q1 q2 q1' q2' v1 v2 v1' v2'.
+  using D = Eigen::AutoDiffScalar<Eigen::Matrix<double, 8, 1>>;
+  D in[8];
+  const double val[8] = {q[0], q[1], dq[0], dq[1], v[0], v[1], dv[0], dv[1]};
+  for (int k = 0; k < 8; ++k) in[k] = D(val[k], 8, k);
+  using std::cos;
+  using std::sin;
+  const D c1 = cos(in[0]), c2 = cos(in[1]), s2 = sin(in[1]), c12 = cos(in[0] + in[1]);
+  D w[2][3];
+  regressor48(c1, c2, s2, c12, in + 2, in + 4, in + 6, p_.g / p_.r1, w);
+  for (int i = 0; i < 2; ++i) {
+    Eigen::Matrix<double, 8, 1> dy = Eigen::Matrix<double, 8, 1>::Zero();
+    for (int j = 0; j < 3; ++j) dy += theta[j] * w[i][j].derivatives();
+    for (int c = 0; c < 2; ++c) {
+      Yq(i, c) = dy[c];
+      Ydq(i, c) = dy[2 + c];
+      Yv(i, c) = dy[4 + c];
+      Ydv(i, c) = dy[6 + c];
+    }
+  }
 }
 
 void Planar2Link::mass(const Vec& q, Mat& M) const { mass(trig(q), M); }

@@ -6,6 +6,7 @@
 #include <sunlinsol/sunlinsol_dense.h>
 #include <sunmatrix/sunmatrix_dense.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <exception>
 #include <utility>
@@ -27,6 +28,10 @@ struct MatrixDeleter {
 struct SolverDeleter {
   void operator()(SUNLinearSolver s) const { SUNLinSolFree(s); }
 };
+struct VectorArrayDeleter {
+  int count = 0;
+  void operator()(N_Vector* v) const { N_VDestroyVectorArray(v, count); }
+};
 struct CvodeDeleter {
   void operator()(void* mem) const { CVodeFree(&mem); }
 };
@@ -35,15 +40,20 @@ using ContextPtr = std::unique_ptr<std::remove_pointer_t<SUNContext>, ContextDel
 using VectorPtr = std::unique_ptr<std::remove_pointer_t<N_Vector>, VectorDeleter>;
 using MatrixPtr = std::unique_ptr<std::remove_pointer_t<SUNMatrix>, MatrixDeleter>;
 using SolverPtr = std::unique_ptr<std::remove_pointer_t<SUNLinearSolver>, SolverDeleter>;
+using VectorArrayPtr = std::unique_ptr<N_Vector, VectorArrayDeleter>;
 using CvodePtr = std::unique_ptr<void, CvodeDeleter>;
 
 }  // namespace
 
 struct CvodesPlant::Impl {
-  int nx = 0, nq = 0;
+  int nx = 0, nq = 0, ns = 0;
   SolverOptions opt;
   ContextPtr ctx;
   VectorPtr y, yq, ytmp, yqtmp;
+  VectorArrayPtr yS, ySout;  // sensitivities (ns of them) and their dense output
+  std::vector<double> S;      // column-major copy handed to the sampler
+  std::vector<const double*> s_in;
+  std::vector<double*> s_out;
   MatrixPtr A;
   SolverPtr LS;
   CvodePtr mem;
@@ -90,6 +100,21 @@ struct CvodesPlant::Impl {
       return -1;
     }
   }
+  static int sens(int ns_, realtype t, N_Vector x, N_Vector xdot, N_Vector* yS_, N_Vector* ySdot,
+                  void* ud, N_Vector, N_Vector) {
+    auto* self = static_cast<Impl*>(ud);
+    for (int j = 0; j < ns_; ++j) {
+      self->s_in[static_cast<size_t>(j)] = N_VGetArrayPointer(yS_[j]);
+      self->s_out[static_cast<size_t>(j)] = N_VGetArrayPointer(ySdot[j]);
+    }
+    try {
+      return self->sys->sens_rhs(t, N_VGetArrayPointer(x), N_VGetArrayPointer(xdot),
+                                 self->s_in.data(), self->s_out.data());
+    } catch (...) {
+      self->pending = std::current_exception();
+      return -1;
+    }
+  }
   static void on_error(int code, const char* module, const char* function, char* msg, void* ud) {
     if (code >= 0) return;  // a warning: not the explanation of a later error
     try {
@@ -99,11 +124,14 @@ struct CvodesPlant::Impl {
   }
 };
 
-CvodesPlant::CvodesPlant(int state_dim, int quad_dim, const SolverOptions& options)
+CvodesPlant::CvodesPlant(int state_dim, int quad_dim, const SolverOptions& options, int sens_dim)
     : impl_(std::make_unique<Impl>()) {
   Impl& d = *impl_;
   d.nx = state_dim;
   d.nq = quad_dim;
+  d.ns = sens_dim;
+  if (d.ns < 0 || (d.ns > 0 && d.nq > 0))
+    throw SolverError("CvodesPlant: sensitivities need sens_dim >= 0 and no quadratures");
   d.opt = options;
   SUNContext c = nullptr;
   if (SUNContext_Create(nullptr, &c) != 0 || !c) throw SolverError("SUNContext_Create failed");
@@ -135,6 +163,19 @@ CvodesPlant::CvodesPlant(int state_dim, int quad_dim, const SolverOptions& optio
     // The integrals enter the verifier's differences L_k - L_{k-1}: they get error control too.
     d.check(CVodeQuadSStolerances(mem, d.opt.rtol, d.opt.atol), "CVodeQuadSStolerances");
     d.check(CVodeSetQuadErrCon(mem, SUNTRUE), "CVodeSetQuadErrCon");
+  }
+  if (d.ns > 0) {
+    d.yS = VectorArrayPtr(N_VCloneVectorArray(d.ns, d.y.get()), VectorArrayDeleter{d.ns});
+    d.ySout = VectorArrayPtr(N_VCloneVectorArray(d.ns, d.y.get()), VectorArrayDeleter{d.ns});
+    if (!d.yS || !d.ySout) throw SolverError("CVODES: allocation of the sensitivities failed");
+    for (int j = 0; j < d.ns; ++j) N_VConst(0.0, d.yS.get()[j]);
+    d.S.assign(static_cast<size_t>(d.nx * d.ns), 0.0);
+    d.s_in.assign(static_cast<size_t>(d.ns), nullptr);
+    d.s_out.assign(static_cast<size_t>(d.ns), nullptr);
+    // Staggered: the state's Newton iteration converges before the sensitivities are corrected,
+    // and the sensitivity systems reuse its Jacobian.
+    d.check(CVodeSensInit(mem, d.ns, CV_STAGGERED, &Impl::sens, d.yS.get()), "CVodeSensInit");
+    d.check(CVodeSetSensErrCon(mem, SUNTRUE), "CVodeSetSensErrCon");
   }
 }
 
@@ -185,6 +226,60 @@ void CvodesPlant::integrate(OdeSystem& sys, const double* x0, const std::vector<
       const bool with_quad = d.nq > 0 && (quad_every_point || next == n - 1);
       if (with_quad) d.check(CVodeGetQuadDky(mem, ti, 0, d.yqtmp.get()), "CVodeGetQuadDky", ti);
       sample(next, ti, x, with_quad ? q : nullptr);
+      ++next;
+    }
+  }
+}
+
+void CvodesPlant::integrate_sens(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
+                                 const std::vector<double>& pbar, const SensSampler& sample) {
+  Impl& d = *impl_;
+  if (d.ns == 0 || sys.sens_dim() != d.ns || sys.state_dim() != d.nx || sys.quad_dim() != 0)
+    throw SolverError("CvodesPlant: the system's sensitivity dimensions differ from the plant's");
+  if (pbar.size() != static_cast<size_t>(d.ns))
+    throw SolverError("CvodesPlant: pbar needs one entry per sensitivity parameter");
+  if (grid.size() < 2) throw SolverError("CvodesPlant: the grid needs at least two points");
+  d.sys = &sys;
+  d.last_message.clear();
+  d.pending = nullptr;
+  void* mem = d.mem.get();
+  const double t0 = grid.front(), tend = grid.back();
+  std::copy(x0, x0 + d.nx, N_VGetArrayPointer(d.y.get()));
+  sys.sens_init(d.S.data());
+  for (int j = 0; j < d.ns; ++j)
+    std::copy(d.S.data() + j * d.nx, d.S.data() + (j + 1) * d.nx, N_VGetArrayPointer(d.yS.get()[j]));
+  d.check(CVodeReInit(mem, t0, d.y.get()), "CVodeReInit", t0);
+  d.check(CVodeSensReInit(mem, CV_STAGGERED, d.yS.get()), "CVodeSensReInit", t0);
+  // pbar scales each sensitivity's absolute tolerance (atol / pbar_j); the parameter values
+  // themselves are the system's business, so no p is passed (the right-hand side is analytic).
+  std::vector<double> scale(pbar);
+  for (double& v : scale) v = v != 0.0 && std::isfinite(v) ? std::abs(v) : 1.0;
+  d.check(CVodeSetSensParams(mem, nullptr, scale.data(), nullptr), "CVodeSetSensParams");
+  d.check(CVodeSensEEtolerances(mem), "CVodeSensEEtolerances");
+  d.check(CVodeSetStopTime(mem, tend), "CVodeSetStopTime");
+
+  sample(0, t0, N_VGetArrayPointer(d.y.get()), d.S.data());
+  const int n = static_cast<int>(grid.size());
+  int next = 1;
+  double t = t0;
+  long steps = 0;
+  while (next < n) {
+    if (++steps > d.opt.max_steps)
+      throw SolverError("CVODES took more than solver.max_steps = " + std::to_string(d.opt.max_steps) +
+                        " steps and reached only t = " + std::to_string(t) + " of " + std::to_string(tend));
+    d.check(CVode(mem, tend, d.y.get(), &t, CV_ONE_STEP), "CVode", t);
+    if (d.deadline != std::chrono::steady_clock::time_point::max() &&
+        std::chrono::steady_clock::now() > d.deadline)
+      throw SolverError("wall-time cap exceeded at t = " + std::to_string(t) + " of " + std::to_string(tend));
+    while (next < n && grid[static_cast<size_t>(next)] <= t) {
+      const double ti = grid[static_cast<size_t>(next)];
+      d.check(CVodeGetDky(mem, ti, 0, d.ytmp.get()), "CVodeGetDky", ti);
+      d.check(CVodeGetSensDky(mem, ti, 0, d.ySout.get()), "CVodeGetSensDky", ti);
+      for (int j = 0; j < d.ns; ++j) {
+        const double* src = N_VGetArrayPointer(d.ySout.get()[j]);
+        std::copy(src, src + d.nx, d.S.data() + j * d.nx);
+      }
+      sample(next, ti, N_VGetArrayPointer(d.ytmp.get()), d.S.data());
       ++next;
     }
   }

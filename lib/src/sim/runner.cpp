@@ -36,6 +36,10 @@ SchemeRunner::SchemeRunner(const Scenario& s, Scheme scheme, const RunOptions& o
   grid_.resize(static_cast<size_t>(N) + 1);
   for (int i = 0; i <= N; ++i) grid_[static_cast<size_t>(i)] = s.time.T * i / N;
   prev_ = LearnedSignals(s.time.T, N, model_->num_params(), model_->dof());  // thetahat_{-1} = 0
+  if (opt_.theta_init.size() > 0) {
+    check_size("theta_init", opt_.theta_init.size(), model_->num_params());
+    prev_.fill_theta(opt_.theta_init);
+  }
   next_ = prev_;
   plant_->set_deadline(options.deadline);
 }

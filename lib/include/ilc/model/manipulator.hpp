@@ -26,6 +26,12 @@ class Manipulator {
   virtual void regressor(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
                          Mat& W) const = 0;
 
+  // The partial derivatives of y = W(q, q', v, v') theta (n x n each) for any theta (m): the
+  // sensitivity equations of the identification plant need them. Models provide them exactly
+  // (analytic or automatic differentiation); the default throws InputError naming the model.
+  virtual void regressor_partials(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
+                                  const Vec& theta, Mat& Yq, Mat& Ydq, Mat& Yv, Mat& Ydv) const;
+
   // M, C, G and W(q, q', v, v') at one state in one call, so a model can share work between
   // them (the integrator's right-hand side needs all four). The default calls the four above.
   virtual void dynamics(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv, Mat& M,

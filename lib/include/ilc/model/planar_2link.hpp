@@ -32,6 +32,9 @@ class Planar2Link final : public Manipulator {
                  Mat& W) const override;
   void dynamics(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv, Mat& M, Mat& C,
                 Vec& G, Mat& W) const override;
+  // By forward automatic differentiation (Eigen's AutoDiffScalar) of the regressor (48).
+  void regressor_partials(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
+                          const Vec& theta, Mat& Yq, Mat& Ydq, Mat& Yv, Mat& Ydv) const override;
 
   const Planar2LinkParams& params() const { return p_; }
 

@@ -54,7 +54,8 @@ class CvodesPlant : public Plant {
  public:
   // x and q passed to the sampler come from CVODES's dense output between steps, so sampling
   // does not shorten the steps.
-  CvodesPlant(int state_dim, int quad_dim, const SolverOptions& options);
+  // sens_dim > 0 prepares integrate_sens (quadratures and sensitivities are not combined).
+  CvodesPlant(int state_dim, int quad_dim, const SolverOptions& options, int sens_dim = 0);
   ~CvodesPlant() override;
   CvodesPlant(CvodesPlant&&) noexcept;
   CvodesPlant& operator=(CvodesPlant&&) noexcept;
@@ -64,6 +65,14 @@ class CvodesPlant : public Plant {
   // Dense output of the quadratures costs as much as of the state: hence quad_every_point.
   void integrate(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
                  const Sampler& sample, bool quad_every_point = true) override;
+
+  // sample(i, t_i, x(t_i), S(t_i)) with S column-major, state_dim x sens_dim.
+  using SensSampler = std::function<void(int, double, const double*, const double*)>;
+  // Integrates the state and its forward sensitivities (sys.sens_dim() > 0, fixed at
+  // construction), staggered corrector, the sensitivities under the same error control as the
+  // state (scaled by CVODES's estimate of each parameter's size, pbar = |p_j| or 1).
+  void integrate_sens(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
+                      const std::vector<double>& pbar, const SensSampler& sample);
   SolverStats stats() const override;
   void set_deadline(std::chrono::steady_clock::time_point deadline) override;
 

@@ -60,6 +60,8 @@ struct RunOptions {
   // Wall-clock deadline of the whole run: a later step throws SolverError (a tuner's cap on one
   // candidate, whose extreme gains can make CVODES crawl). Default: none.
   std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  // thetahat_{-1}(t) for every t: empty is the paper's 0; an identified theta is a warm start.
+  Vec theta_init;
 };
 
 // Runs the iterations of one scheme, keeping the learned signals between them.

@@ -1,0 +1,85 @@
+#include "identify.hpp"
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "ilc/identify/identify.hpp"
+#include "ilc/io/atomic_file.hpp"
+#include "ilc/sim/scenario_yaml.hpp"
+
+namespace ilc::app {
+
+int identify(const IdentifyCliOptions& o) {
+  Scenario s;
+  ilc::identify::IdentifyOptions io;
+  try {
+    s = o.scenario.empty() ? paper_scenario() : load_scenario_file(o.scenario);
+    validate(s);
+    io.data = o.data;
+    io.method = o.method;
+    io.q_noise = o.noise;
+    io.tau_noise = o.torque_noise;
+    io.seed = static_cast<std::uint64_t>(o.seed);
+    io.cutoff_hz = o.cutoff;
+    io.loss = o.loss;
+    io.loss_scale = o.loss_scale;
+    io.compare = o.compare;
+    io.ilc_draws = o.ilc_draws;
+    io.plots = o.plots;
+    io.command_line = o.command_line;
+    io.validate();
+  } catch (const InputError& e) {
+    std::cerr << "ilc identify: " << e.what() << "\n";
+    return 2;
+  }
+  const std::string out = o.out.empty() ? "results/" + s.name + "_identify" : o.out;
+  try {
+    check_output_folder(out, "report.json");
+  } catch (const std::exception& e) {
+    std::cerr << "ilc identify: --out: " << e.what() << "\n";
+    return 2;
+  }
+  ilc::identify::IdentifyResult r;
+  try {
+    r = ilc::identify::identify(s, io, out);
+  } catch (const InputError& e) {
+    std::cerr << "ilc identify: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "ilc identify: could not complete: " << e.what() << "\n";
+    return 3;
+  }
+  const int m = r.estimates.empty() ? 0 : static_cast<int>(r.estimates[0].theta.size());
+  std::printf("%-14s %-7s %14s %12s %12s\n", "method", "param", "estimate", "std error", r.truth ? "rel. error" : "");
+  bool converged = true;
+  for (size_t i = 0; i < r.estimates.size(); ++i) {
+    const auto& e = r.estimates[i];
+    converged = converged && e.converged;
+    for (int p = 0; p < m; ++p) {
+      std::printf("%-14s theta%-2d %14.8g %12.3g", e.method.c_str(), p + 1, e.theta[p], e.std_error[p]);
+      if (r.truth) std::printf(" %12.3e", e.theta[p] / (*r.truth)[p] - 1.0);
+      std::printf("\n");
+    }
+    std::printf("%-14s Ceres: %d iterations, %.3f s, %s\n", e.method.c_str(), e.iterations, e.seconds,
+                e.converged ? "converged" : ("NOT converged: " + e.termination).c_str());
+    std::printf("%-14s validation torque RMSE:", e.method.c_str());
+    for (int j = 0; j < r.validation_rmse[i].size(); ++j) std::printf(" %.4g", r.validation_rmse[i][j]);
+    std::printf(" N m\n");
+  }
+  if (r.seconds_with_sensitivities > 0)
+    std::printf("a simulation with sensitivities: %.4f s, without: %.4f s (ratio %.2f, medians of 5)\n",
+                r.seconds_with_sensitivities, r.seconds_without_sensitivities,
+                r.seconds_with_sensitivities / r.seconds_without_sensitivities);
+  if (r.comparison) {
+    const auto& c = *r.comparison;
+    std::printf("ILC warm-started from the %s estimate against from 0, medians over %d sequences of draws:\n"
+                "  J_0 x %.3g, J_last x %.3g, mean J over the second half x %.3g, final max|q~| x %.3g\n",
+                r.estimates.back().method.c_str(), o.ilc_draws, c.J_first, c.J_last, c.J_mean_second_half,
+                c.max_q_err_last);
+  }
+  std::printf("report in %s\n", std::filesystem::absolute(std::filesystem::path(out) / "report.json").string().c_str());
+  return converged ? 0 : 1;
+}
+
+}  // namespace ilc::app

@@ -1,0 +1,59 @@
+// What the adaptive law learns against what identification gives: the error-tracking ILC's
+// theta_k(t) per iteration (time average and spread on [t_h, T]), and the ILC run twice, from
+// thetahat_{-1} = 0 as in the paper and warm-started from an identified theta, over several
+// sequences of draws (one sequence is too noisy to rank the two: J_k jumps by 2x between
+// neighbouring iterations).
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "ilc/sim/runner.hpp"
+#include "ilc/sim/scenario.hpp"
+
+namespace ilc::identify {
+
+struct LearnedTheta {
+  int k = 0;
+  Vec mean, spread;  // per component: mean and standard deviation of theta_k(t_i), t_i in [t_h, T]
+};
+
+struct IlcHistory {
+  std::vector<LearnedTheta> learned;
+  std::vector<IterationRecord> records;
+};
+
+// Runs the scenario's error-tracking scheme with its draws (run.seed), from theta_init (empty:
+// the paper's 0), recording the learned theta of every iteration.
+IlcHistory run_learning(const Scenario& s, const Vec& theta_init, const RunOptions& options = {});
+
+// Per sequence of draws, warm over cold.
+struct WarmStartRatios {
+  double J_first = 0, J_last = 0;    // J_0 and J_{K-1}
+  double J_mean_second_half = 0;     // mean of J_k over k >= K / 2
+  double max_q_err_last = 0;         // max over joints of max|q~| at k = K - 1
+};
+
+struct DrawComparison {
+  std::uint64_t seed = 0;
+  IlcHistory cold, warm;
+  WarmStartRatios ratios;
+};
+
+struct Comparison {
+  Vec warm_theta;
+  std::string warm_from;               // the method that gave it
+  std::vector<DrawComparison> draws;   // seeds run.seed, run.seed + 1, ...
+  WarmStartRatios median;              // medians over the draws
+};
+
+// The comparison on `draws` sequences of draws (seeds s.seed .. s.seed + draws - 1).
+Comparison compare_warm_start(const Scenario& s, const Vec& theta, const std::string& from, int draws,
+                              const RunOptions& options = {});
+
+// Writes j_history.csv and learned_theta.csv into dir, and with plots j_history.png and
+// learned_theta.png (truth drawn when given); returns report.json's "comparison".
+std::string write_comparison(const std::string& dir, const Comparison& c, const Vec* truth, bool plots);
+
+}  // namespace ilc::identify

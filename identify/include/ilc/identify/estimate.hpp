@@ -1,0 +1,86 @@
+// The two identification methods of ilc identify, both solved by Ceres, and what each reports.
+//  1. Inverse-dynamics least squares: tau_i = W(q_i, q'_i, q'_i, q''_i) theta at every sample,
+//     q' and q'' from estimate_kinematics (zero-phase filter, differentiation).
+//  2. Output error: the simulated closed loop (ArmOde with theta) fitted to the measured q, the
+//     Jacobian being CVODES's forward sensitivities dq(t_i)/dtheta (no numeric differentiation).
+#pragma once
+
+#include <string>
+
+#include "ilc/identify/measurement.hpp"
+#include "ilc/identify/synthetic.hpp"
+#include "ilc/model/manipulator.hpp"
+#include "ilc/plant/cvodes_plant.hpp"
+
+namespace ilc::identify {
+
+struct Estimate {
+  std::string method;        // "least-squares" | "output-error"
+  Vec theta;                 // m
+  Vec std_error;             // m, sqrt of the covariance's diagonal
+  Mat covariance;            // m x m, Ceres's (J^T J)^-1 scaled by the residual variance
+  double residual_rms = 0.0; // of the fitted residuals (N m or rad)
+  int residuals = 0;
+  int iterations = 0;        // Ceres's
+  double seconds = 0.0;      // Ceres's total time
+  std::string termination;   // Ceres's report
+  bool converged = false;
+};
+
+struct LeastSquaresOptions {
+  FilterOptions filter;
+  std::string loss = "none";  // none | huber | cauchy (Ceres's robust losses)
+  double loss_scale = 1.0;    // N m: where the robust loss starts to down-weight
+  void validate() const;      // InputError naming least_squares.<field>
+};
+
+// Samples dropped at each end of the filtered record: 4 / cutoff_hz seconds (and at least twice
+// the padding), where the odd reflection distorts q'' (it continues q and q', not q'') and the
+// filter's transient has not died out. Measured on noiseless data at a 20 Hz cutoff: the
+// estimates' error falls from 2e-4 (padding only) to 2e-6 (4 / cutoff).
+int trimmed_samples(const FilterOptions& f, double dt);
+
+// The measured torque through the same zero-phase filter as q ("parallel filtering"): the
+// filter's small passband distortion then enters both sides of tau = W theta alike (measured:
+// without it a 2 Hz cutoff biases noiseless estimates by 0.3%).
+Mat filtered_torque(const Measurement& m, const FilterOptions& f);
+
+// Inverse-dynamics least squares from theta0 (the problem is linear: theta0 only matters with
+// a robust loss).
+Estimate least_squares(const Manipulator& arm, const Measurement& m, const LeastSquaresOptions& o,
+                       const Vec& theta0);
+
+struct OutputErrorOptions {
+  // The law that produced the record: PD tracking `reference` (closed loop, synthetic data), or
+  // with pd empty the measured torque applied open loop (a user's log).
+  PdLaw pd;
+  ArmOde::Reference reference;
+  Vec x0;                 // initial state [q, q']; empty: from the filtered record's first sample
+  // > 0: the record is cut into segments of this length, each simulated from the filtered
+  // state at its start (for open loop: the open-loop arm is unstable, and one simulation of a
+  // whole log was measured to drift into a wrong minimum). 0: one simulation from x0.
+  double segment_seconds = 0.0;
+  FilterOptions filter;   // for that x0 only
+  SolverOptions solver;   // of each simulation
+  int max_iterations = 50;
+  OutputErrorOptions() {
+    solver.rtol = 1e-8;
+    solver.atol = 1e-10;
+  }
+};
+
+// Output-error identification from theta0 (e.g. the least-squares estimate).
+Estimate output_error(const Manipulator& arm, const Measurement& m, const OutputErrorOptions& o,
+                      const Vec& theta0);
+
+// The simulated q (samples x n) of the output-error model at theta, and with sensitivities the
+// Jacobian d vec(q) / d theta stacked sample by sample, joint by joint ((samples n) x m).
+Mat simulate_output(const Manipulator& arm, const Measurement& m, const OutputErrorOptions& o,
+                    const Vec& theta, Mat* jacobian);
+
+// Torque prediction error W theta - filtered tau on a record (samples with the trimmed ends dropped),
+// per joint RMS.
+Vec torque_rmse(const Manipulator& arm, const Measurement& m, const FilterOptions& f,
+                const Vec& theta);
+
+}  // namespace ilc::identify

@@ -1,0 +1,50 @@
+// ilc identify's entry: data (synthetic from a designed excitation, or a user's log), the two
+// Ceres methods, validation, and the comparison with what the adaptive law learns; writes
+// report.json, CSVs and plots into one staged output folder.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ilc/identify/compare.hpp"
+#include "ilc/identify/estimate.hpp"
+#include "ilc/identify/excitation.hpp"
+#include "ilc/sim/scenario.hpp"
+
+namespace ilc::identify {
+
+struct IdentifyOptions {
+  std::string data;              // a user's log (CSV); empty: synthetic data of the scenario's arm
+  std::string method = "both";   // least-squares | output-error | both
+  double q_noise = 1e-4;         // rad, synthetic position noise (standard deviation)
+  double tau_noise = 1e-2;       // N m, synthetic torque noise
+  std::uint64_t seed = 1;        // excitation design (seed), noise (seed), validation (seed + 1)
+  // Filter cutoff; unset: 10 x the excitation's top harmonic for synthetic data (keeps the
+  // excitation, drops most noise), 20 Hz for a log.
+  std::optional<double> cutoff_hz;
+  std::string loss = "none";     // least squares' robust loss: none | huber | cauchy
+  double loss_scale = 1.0;       // N m
+  bool compare = true;           // the ILC runs from 0 and warm-started
+  int ilc_draws = 8;             // ... on this many sequences of draws, seeds run.seed, run.seed + 1, ...
+  bool plots = true;
+  std::string command_line;
+  void validate() const;         // InputError naming the option
+};
+
+struct IdentifyResult {
+  std::vector<Estimate> estimates;         // in the order least-squares, output-error
+  std::vector<Vec> validation_rmse;        // per estimate: torque RMSE on the validation record
+  std::vector<Vec> validation_rmse_truth;  // synthetic only: against the noiseless torque
+  std::optional<Vec> truth;                // synthetic data: the scenario arm's theta
+  std::optional<ExcitationDesign> excitation;
+  double seconds_without_sensitivities = 0.0, seconds_with_sensitivities = 0.0;  // one run each
+  std::optional<WarmStartRatios> comparison;  // medians over the sequences of draws
+};
+
+// Runs everything and writes the outputs into out (created or replacing an earlier
+// identification folder, atomically). InputError for bad options or data.
+IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::string& out);
+
+}  // namespace ilc::identify

@@ -1,0 +1,318 @@
+// ilc::identify: the excitation design, both Ceres methods on synthetic data (noiseless: the
+// truth recovered; noisy: within the reported standard errors), Ceres's gradient checker on both
+// residuals, the warm start of the runner, and `ilc identify` end to end with its refusals.
+#define BOOST_TEST_MODULE test_identify
+#include <boost/test/unit_test.hpp>
+
+#include <ceres/gradient_checker.h>
+
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+#include "ilc/identify/compare.hpp"
+#include "ilc/identify/estimate.hpp"
+#include "ilc/identify/excitation.hpp"
+#include "ilc/identify/residuals.hpp"
+#include "ilc/identify/synthetic.hpp"
+#include "ilc/model/planar_2link.hpp"
+#include "ilc/sim/scenario_yaml.hpp"
+
+namespace fs = std::filesystem;
+using namespace ilc;
+using namespace ilc::identify;
+
+namespace {
+
+const Planar2Link& arm() {
+  static const Planar2Link a{Planar2LinkParams{}};
+  return a;
+}
+
+ExcitationSpec spec(std::uint64_t seed) {
+  ExcitationSpec e;
+  e.q_min = Vec::Constant(2, -1.5);
+  e.q_max = Vec::Constant(2, 1.5);
+  e.dq_max = Vec::Constant(2, 3.0);
+  e.max_evaluations = 400;
+  e.seed = seed;
+  return e;
+}
+
+SyntheticSpec synthetic(double q_noise, double tau_noise, double duration = 0.0) {
+  SyntheticSpec s;
+  s.pd.kp = Vec::Constant(2, 400.0);
+  s.pd.kd = Vec::Constant(2, 40.0);
+  s.q_noise = q_noise;
+  s.tau_noise = tau_noise;
+  s.duration = duration;
+  s.seed = 11;
+  return s;
+}
+
+const ExcitationDesign& design() {
+  static const ExcitationDesign d = design_excitation(arm(), spec(1));
+  return d;
+}
+
+OutputErrorOptions closed_loop(const SyntheticData& d) {
+  OutputErrorOptions o;
+  o.pd = synthetic(0, 0).pd;
+  o.reference = tracking(design().excitation);
+  o.x0 = d.x0;
+  return o;
+}
+
+struct Command {
+  int code;
+  std::string out;
+};
+
+Command run(const std::string& args) {
+  const std::string cmd = std::string(ILC_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  BOOST_REQUIRE(p);
+  std::string out;
+  char buf[4096];
+  size_t r;
+  while ((r = fread(buf, 1, sizeof buf, p)) > 0) out.append(buf, r);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+fs::path scratch(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("ilc_test_identify_" + std::to_string(::getpid())) / name;
+  fs::remove_all(dir);
+  fs::create_directories(dir.parent_path());
+  return dir;
+}
+
+}  // namespace
+
+// The series' closed-form derivatives against central differences of q (and q'); step 1e-5 s:
+// truncation ~1e-10 |q'''|, rounding ~1e-16 / 1e-5: 1e-7 relative to the largest value.
+BOOST_AUTO_TEST_CASE(fourier_excitation_derivatives) {
+  const FourierExcitation& e = design().excitation;
+  const double h = 1e-5;
+  for (double t : {0.0, 1.3, 4.7, 9.9}) {
+    double q[2], dq[2], ddq[2], qp[2], qm[2], dqp[2], dqm[2], a[2];
+    e.at(t, q, dq, ddq);
+    e.at(t + h, qp, dqp, a);
+    e.at(t - h, qm, dqm, a);
+    for (int j = 0; j < 2; ++j) {
+      BOOST_CHECK_SMALL((qp[j] - qm[j]) / (2 * h) - dq[j], 1e-7 * 10);
+      BOOST_CHECK_SMALL((dqp[j] - dqm[j]) / (2 * h) - ddq[j], 1e-7 * 30);
+    }
+  }
+  // periodic
+  double q0[2], qT[2], d[2], dd[2];
+  e.at(0.0, q0, d, dd);
+  e.at(e.period(), qT, d, dd);
+  BOOST_CHECK_SMALL(q0[0] - qT[0], 1e-12);
+}
+
+// The design meets the limits on its evaluation points by construction; between them (a grid ten
+// times finer) a peak can exceed them only by the curvature over one evaluation step, which for
+// 5 harmonics of a 10 s period at 200 points per period is below 0.3%: tolerance 1%.
+BOOST_AUTO_TEST_CASE(excitation_design_meets_limits_and_improves_conditioning) {
+  const ExcitationDesign& d = design();
+  BOOST_TEST_MESSAGE("condition number " << d.condition_number << " from " << d.start_condition_number);
+  BOOST_CHECK_LT(d.condition_number, d.start_condition_number);
+  BOOST_CHECK_LT(d.condition_number, 2.0);  // measured 1.1 at 400 evaluations; random starts give 4-8
+  const FourierExcitation& e = d.excitation;
+  double q[2], dq[2], ddq[2];
+  for (int i = 0; i < 2000; ++i) {
+    e.at(e.period() * i / 2000, q, dq, ddq);
+    for (int j = 0; j < 2; ++j) {
+      BOOST_CHECK_LE(q[j], 1.5 + 0.03);
+      BOOST_CHECK_GE(q[j], -1.5 - 0.03);
+      BOOST_CHECK_LE(std::abs(dq[j]), 3.0 * 1.01);
+    }
+  }
+  // The condition number reported is the one of the returned excitation.
+  const Mat W = stacked_regressor(arm(), e, 200);
+  const Eigen::JacobiSVD<Mat> svd(W);
+  const Vec& s = svd.singularValues();
+  BOOST_CHECK_CLOSE(s[0] / s[s.size() - 1], d.condition_number, 1e-9);
+  ExcitationSpec bad = spec(1);
+  bad.q_max[1] = -2.0;
+  BOOST_CHECK_THROW(design_excitation(arm(), bad), InputError);
+}
+
+// Noiseless data: least squares is off only by the preprocessing, the differentiation's
+// O((omega dt)^2) = 4e-5 at the top harmonic (0.5 Hz, dt = 2 ms) and the filter acting on a
+// regressor nonlinear in q (measured 2e-6 to 2e-5): tolerance 1e-4 relative.
+BOOST_AUTO_TEST_CASE(noiseless_least_squares_recovers_theta) {
+  const SyntheticData d = simulate_excitation(arm(), arm().theta(), design().excitation, synthetic(0, 0));
+  LeastSquaresOptions o;
+  o.filter.cutoff_hz = 5.0;
+  const Estimate e = least_squares(arm(), d.measured, o, Vec::Zero(3));
+  BOOST_TEST_MESSAGE("least squares " << e.theta.transpose() << ", " << e.termination);
+  BOOST_CHECK(e.converged);
+  for (int i = 0; i < 3; ++i) BOOST_CHECK_SMALL(e.theta[i] / arm().theta()[i] - 1.0, 1e-4);
+}
+
+// Noiseless data and the same closed loop: output error from a 10% wrong start recovers theta up
+// to the two simulations' tolerances (data rtol 1e-10, fit 1e-8, sensitivities of order 0.1):
+// 1e-6 relative.
+BOOST_AUTO_TEST_CASE(noiseless_output_error_recovers_theta) {
+  const SyntheticData d = simulate_excitation(arm(), arm().theta(), design().excitation, synthetic(0, 0, 3.0));
+  const Estimate e = output_error(arm(), d.measured, closed_loop(d), 1.1 * arm().theta());
+  BOOST_TEST_MESSAGE("output error " << e.theta.transpose() << " in " << e.iterations << " iterations");
+  BOOST_CHECK(e.converged);
+  for (int i = 0; i < 3; ++i) BOOST_CHECK_SMALL(e.theta[i] / arm().theta()[i] - 1.0, 1e-6);
+}
+
+// Noisy data (1e-4 rad, 1e-2 N m, fixed seed): output error's residuals are the white position
+// noise, so Ceres's covariance is the right one and each error stays within 4 standard errors
+// (a 1-in-16000 event per parameter for a Gaussian). The reported residual RMS is the noise level.
+BOOST_AUTO_TEST_CASE(noisy_output_error_within_its_standard_errors) {
+  const SyntheticData d = simulate_excitation(arm(), arm().theta(), design().excitation, synthetic(1e-4, 1e-2, 3.0));
+  const Estimate e = output_error(arm(), d.measured, closed_loop(d), arm().theta());
+  for (int i = 0; i < 3; ++i) {
+    BOOST_TEST_INFO("theta" << i + 1 << " = " << e.theta[i] << " +- " << e.std_error[i]);
+    BOOST_CHECK_LE(std::abs(e.theta[i] - arm().theta()[i]), 4.0 * e.std_error[i]);
+  }
+  BOOST_CHECK_CLOSE(e.residual_rms, 1e-4, 5.0);  // 6000 residuals: the RMS is within ~2% of sigma
+}
+
+// Ceres's gradient checker (Ridders' numeric differentiation) on both residuals. Torque
+// residual: linear, so only rounding: 1e-9 entry by entry. Output residual: simulations at rtol
+// 1e-11; Ceres compares entry by entry, and entries near a simulation's start (1e-7 of the
+// column's largest and less) carry the solvers' noise, so the probe gets `entrywise` (1e-3 for one
+// simulation, 5e-2 for segments restarting every 0.1 s: measured 4e-4 and 1.3e-2), and the
+// Jacobian as a whole must agree to 1e-6 of each column's largest entry (measured 6e-8, 3e-7).
+void check_output_jacobian(const ceres::CostFunction& r, double* theta, double entrywise, const std::string& what) {
+  ceres::NumericDiffOptions nd;
+  // Ridders' default first step (1% of theta, then grown) reaches theta2 = 0.016, an arm with
+  // an indefinite M(q) on this trajectory: the evaluation fails. 0.1% stays physical.
+  nd.ridders_relative_initial_step_size = 1e-3;
+  ceres::GradientChecker checker(&r, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr), nd);
+  ceres::GradientChecker::ProbeResults res;
+  std::vector<double*> params{theta};
+  BOOST_CHECK_MESSAGE(checker.Probe(params.data(), entrywise, &res), what << ": " << res.error_log);
+  BOOST_REQUIRE_EQUAL(res.jacobians.size(), 1u);
+  const Mat J = res.jacobians[0], Jn = res.numeric_jacobians[0];
+  for (Eigen::Index c = 0; c < J.cols(); ++c) {
+    const double scale = J.col(c).cwiseAbs().maxCoeff(), err = (J.col(c) - Jn.col(c)).cwiseAbs().maxCoeff();
+    BOOST_TEST_MESSAGE(what << ": column " << c << " largest entry " << scale << ", largest difference " << err
+                            << ", Ceres's entry-wise relative error " << res.maximum_relative_error);
+    BOOST_CHECK_GT(scale, 0.0);
+    BOOST_CHECK_LE(err, 1e-6 * scale);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(gradient_checker_on_the_residuals) {
+  const SyntheticData d = simulate_excitation(arm(), arm().theta(), design().excitation, synthetic(1e-4, 1e-2, 0.5));
+  Vec theta = 1.05 * arm().theta();
+  {
+    Mat W(2, 3);
+    arm().regressor(d.truth.q.row(7).transpose(), d.truth.dq.row(7).transpose(), d.truth.dq.row(7).transpose(),
+                    d.ddq.row(7).transpose(), W);
+    const TorqueResidual r(W, d.measured.tau.row(7).transpose());
+    ceres::NumericDiffOptions nd;
+    ceres::GradientChecker checker(&r, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr), nd);
+    ceres::GradientChecker::ProbeResults res;
+    std::vector<double*> params{theta.data()};
+    BOOST_CHECK_MESSAGE(checker.Probe(params.data(), 1e-9, &res), res.error_log);
+  }
+  OutputErrorOptions o = closed_loop(d);
+  o.solver.rtol = 1e-11;
+  o.solver.atol = 1e-13;
+  check_output_jacobian(OutputResidual(arm(), d.measured, o), theta.data(), 1e-3, "closed loop");
+  // open loop, segmented, from the filtered states: the path a user's log takes
+  OutputErrorOptions open;
+  open.solver = o.solver;
+  open.segment_seconds = 0.1;
+  check_output_jacobian(OutputResidual(arm(), d.measured, open), theta.data(), 5e-2, "open loop, segments");
+}
+
+// thetahat_{-1}: an explicit zero is the paper's start, bit for bit; the identified theta changes
+// iteration 0 and the learned average starts there.
+BOOST_AUTO_TEST_CASE(warm_start_of_the_runner) {
+  Scenario s = paper_scenario();
+  s.iterations = 2;
+  RunOptions o;
+  o.quadratures = false;
+  const IlcHistory paper = run_learning(s, Vec(), o);
+  const IlcHistory zero = run_learning(s, Vec::Zero(3), o);
+  const IlcHistory warm = run_learning(s, arm().theta(), o);
+  BOOST_CHECK_EQUAL(paper.records[1].J, zero.records[1].J);
+  BOOST_CHECK_NE(paper.records[0].J, warm.records[0].J);
+  BOOST_TEST_MESSAGE("J_0 from 0: " << paper.records[0].J << ", warm: " << warm.records[0].J);
+  BOOST_CHECK_LT(warm.records[0].J, paper.records[0].J);  // measured 13x smaller on the paper scenario
+  BOOST_CHECK_EQUAL(paper.learned.size(), 2u);
+  BOOST_CHECK_THROW(run_learning(s, Vec::Zero(2), o), InputError);
+}
+
+// The program: bad options and bad data are refused with exit code 2 and the field named; a
+// short scenario runs end to end and writes every output.
+BOOST_AUTO_TEST_CASE(program_refuses_bad_input) {
+  Command c = run("identify --method fast");
+  BOOST_CHECK_EQUAL(c.code, 2);
+  BOOST_CHECK(c.out.find("--method") != std::string::npos);
+  c = run("identify --cutoff -3 --no-compare --no-plots --out " + scratch("neg").string());
+  BOOST_CHECK_EQUAL(c.code, 2);
+  BOOST_CHECK(c.out.find("--cutoff") != std::string::npos);
+  const fs::path bad = scratch("bad").string() + ".csv";
+  {
+    std::ofstream f(bad);
+    f << "t,q1,q2,tau1,tau2\n0,0,0,0,0\n0.001,0,nan,0,0\n";
+  }
+  c = run("identify --data " + bad.string() + " --out " + scratch("bad_out").string());
+  BOOST_CHECK_EQUAL(c.code, 2);
+  BOOST_TEST_INFO(c.out);
+  BOOST_CHECK(c.out.find("row 3") != std::string::npos && c.out.find("column q2") != std::string::npos);
+  BOOST_CHECK(!fs::exists(scratch("bad_out")));
+  // a folder that is not an earlier identification is never replaced
+  const fs::path mine = scratch("mine");
+  fs::create_directories(mine);
+  std::ofstream(mine / "notes.txt") << "mine\n";
+  c = run("identify --no-compare --no-plots --out " + mine.string());
+  BOOST_CHECK_EQUAL(c.code, 2);
+  BOOST_CHECK(fs::exists(mine / "notes.txt"));
+}
+
+BOOST_AUTO_TEST_CASE(program_end_to_end_on_a_short_scenario) {
+  const fs::path dir = scratch("e2e");
+  fs::create_directories(dir.parent_path());
+  const fs::path scenario = dir.string() + ".yaml";
+  {
+    std::string y = paper_scenario_yaml();
+    const size_t at = y.find("  iterations: 21");
+    BOOST_REQUIRE(at != std::string::npos);
+    y.replace(at, std::string("  iterations: 21").size(), "  iterations: 3");
+    const size_t st = y.find("  store: [19, 20]");
+    BOOST_REQUIRE(st != std::string::npos);
+    y.replace(st, std::string("  store: [19, 20]").size(), "  store: [2]");
+    std::ofstream(scenario) << y;
+  }
+  Command c = run("identify " + scenario.string() + " --ilc-draws 2 --no-plots --out " + dir.string());
+  BOOST_TEST_INFO(c.out);
+  BOOST_REQUIRE_EQUAL(c.code, 0);
+  for (const char* f : {"report.json", "estimates.csv", "data.csv", "validation_data.csv", "validation_torque.csv",
+                        "learned_theta.csv", "j_history.csv"})
+    BOOST_CHECK_MESSAGE(fs::exists(dir / f), f);
+  std::ifstream in(dir / "report.json");
+  const nlohmann::json r = nlohmann::json::parse(in);
+  BOOST_REQUIRE_EQUAL(r["estimates"].size(), 2u);
+  for (const auto& e : r["estimates"]) {
+    BOOST_CHECK(e["converged"].get<bool>());
+    for (double rel : e["relative_error"].get<std::vector<double>>()) BOOST_CHECK_SMALL(rel, 1e-2);
+  }
+  BOOST_REQUIRE_EQUAL(r["comparison"]["draws"].size(), 2u);
+  BOOST_CHECK_EQUAL(r["comparison"]["draws"][0]["J_cold"].size(), 3u);
+  BOOST_CHECK_EQUAL(r["comparison"]["draws"][1]["seed"].get<long long>(), r["scenario"]["run"]["seed"].get<long long>() + 1);
+  BOOST_CHECK_GT(r["sensitivity_cost"]["ratio"].get<double>(), 1.0);
+  // the log path: the data just written, read back as a user's log
+  const fs::path from_log = scratch("from_log");
+  c = run("identify --data " + (dir / "data.csv").string() + " --no-compare --no-plots --method least-squares --out " +
+          from_log.string());
+  BOOST_TEST_INFO(c.out);
+  BOOST_CHECK_EQUAL(c.code, 0);
+  BOOST_CHECK(fs::exists(from_log / "report.json"));
+}
