@@ -9,7 +9,7 @@ namespace ilc::app {
 struct IdentifyCliOptions {
   std::string scenario;  // empty: the embedded paper scenario
   std::string data;      // a user's log; empty: synthetic
-  double noise = 1e-4, torque_noise = 1e-2;
+  std::optional<double> noise, torque_noise;  // unset: the scenario's identification section
   std::string method = "both";
   long long seed = 1;
   std::optional<double> cutoff;

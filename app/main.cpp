@@ -138,12 +138,12 @@ int main(int argc, char** argv) {
                 "uniform time steps; the last quarter is kept for validation. Output error then applies the\n"
                 "measured torque open loop (short logs only: the open-loop arm is unstable)")
       ->check(CLI::ExistingFile);
-  d->add_option("--noise", idf.noise, "Synthetic data: standard deviation of the position noise, rad")
-      ->check(CLI::Range(0.0, 1.0))
-      ->capture_default_str();
-  d->add_option("--torque-noise", idf.torque_noise, "Synthetic data: standard deviation of the torque noise, N m")
-      ->check(CLI::Range(0.0, 1e3))
-      ->capture_default_str();
+  d->add_option("--noise", idf.noise,
+                "Synthetic data: standard deviation of the position noise, rad (default: identification.q_noise, 1e-4)")
+      ->check(CLI::Range(0.0, 1.0));
+  d->add_option("--torque-noise", idf.torque_noise,
+                "Synthetic data: standard deviation of the torque noise, N m (default: identification.tau_noise, 1e-2)")
+      ->check(CLI::Range(0.0, 1e3));
   d->add_option("--method", idf.method, "least-squares | output-error | both (output error starts from least squares)")
       ->check(CLI::IsMember({"least-squares", "output-error", "both"}))
       ->capture_default_str();
@@ -151,8 +151,8 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(0LL, 9007199254740992LL))
       ->capture_default_str();
   d->add_option("--cutoff", idf.cutoff,
-                "Zero-phase Butterworth cutoff, Hz (default: 10 x the excitation's top harmonic for synthetic\n"
-                "data, 20 Hz for a log)");
+                "Zero-phase Butterworth cutoff, Hz (default: identification.cutoff_hz; its 0 means 10 x the\n"
+                "excitation's top harmonic for synthetic data, 20 Hz for a log)");
   d->add_option("--loss", idf.loss, "Robust loss of least squares: none | huber | cauchy")
       ->check(CLI::IsMember({"none", "huber", "cauchy"}))
       ->capture_default_str();

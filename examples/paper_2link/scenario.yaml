@@ -99,3 +99,20 @@ tuning:                   # ilc tune: the searched gains (the rest stay as above
   local_fraction: 0.3     # GLOBAL+LOCAL: the polish's share of max_evals
   max_seconds: 0          # wall time of the search; 0: none (a wall-time stop cannot be resumed exactly)
   run_seconds: 60         # wall-time cap of one draw's simulation (its 21 iterations); beyond it, a failed point
+
+identification:           # ilc identify on synthetic data of this arm; every key optional (these are the defaults)
+  harmonics: 5            # excitation: a Fourier series per joint (Swevers), designed by NLopt for the
+  period: 10.0            # s     lowest condition number of the stacked regressor within the limits below
+  q_min: [-1.5, -1.5]     # rad   joint limits the excitation keeps to (on its evaluation points)
+  q_max: [1.5, 1.5]       # rad
+  dq_max: [3.0, 3.0]      # rad/s
+  design_evals: 3000      # NLopt evaluations of the design
+  kp: [400, 400]          # the PD law the true arm tracks the excitation with (N m/rad)
+  kd: [40, 40]            # N m s/rad
+  sample_step: 0.002      # s, of the record
+  duration: 0             # s; 0: one period
+  q_noise: 1.0e-4         # rad, std of the measured positions' noise (ilc identify --noise)
+  tau_noise: 1.0e-2       # N m, of the torques' (--torque-noise)
+  cutoff_hz: 0            # zero-phase Butterworth cutoff; 0: 10 x the top harmonic (5 Hz), 20 Hz for a log
+  filter_order: 4
+  segment_seconds: 0.5    # output error on a log: open-loop segments from the filtered state at each start

@@ -1,5 +1,6 @@
 #include "ilc/identify/estimate.hpp"
 
+#include <Eigen/SVD>
 #include <ceres/ceres.h>
 
 #include "ilc/identify/residuals.hpp"
@@ -74,11 +75,28 @@ Estimate solve(ceres::Problem& problem, Vec& theta, int residuals, int max_itera
   const double dof = std::max(1, residuals - m);
   e.residual_rms = std::sqrt(2.0 * summary.final_cost / residuals);
   const double sigma2 = 2.0 * summary.final_cost / dof;
+  e.covariance = Mat::Constant(m, m, NAN);
+  e.std_error = Vec::Constant(m, NAN);
+  // The Jacobian at the solution, for its condition number; Ceres's covariance only when it can
+  // be evaluated (Ceres 2.1 crashes computing a covariance whose Jacobian evaluation fails).
+  double cost = 0.0;
+  ceres::CRSMatrix crs;
+  if (summary.termination_type == ceres::FAILURE ||
+      !problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, &crs)) {
+    e.jacobian_condition = NAN;
+    return e;
+  }
+  Mat J = Mat::Zero(crs.num_rows, crs.num_cols);
+  for (int r = 0; r < crs.num_rows; ++r)
+    for (int k = crs.rows[r]; k < crs.rows[r + 1]; ++k) J(r, crs.cols[k]) = crs.values[k];
+  const Eigen::JacobiSVD<Mat> svd(J);
+  const Vec& sv = svd.singularValues();
+  e.jacobian_condition = sv[m - 1] > 0.0 ? sv[0] / sv[m - 1] : HUGE_VAL;
+  if (!(e.jacobian_condition < 1e12)) return e;  // Ceres's own limit for a covariance is 1e14
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
   ceres::Covariance cov(co);
   std::vector<std::pair<const double*, const double*>> blocks{{theta.data(), theta.data()}};
-  e.covariance = Mat::Constant(m, m, NAN);
   if (cov.Compute(blocks, &problem)) {
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(m, m);
     cov.GetCovarianceBlock(theta.data(), theta.data(), c.data());
@@ -113,7 +131,9 @@ Estimate least_squares(const Manipulator& arm, const Measurement& m, const Least
   check_size("measurement joints", m.dof(), n);
   check_size("theta0", theta0.size(), mp);
   const Kinematics k = estimate_kinematics(m, o.filter);
-  const Mat tau = filtered_torque(m, o.filter);
+  // A robust loss sees the raw torque: filtering would smear an outlier over its neighbours into
+  // a bump the loss cannot tell from data (measured: Huber then did worse than plain).
+  const Mat tau = o.loss == "none" ? filtered_torque(m, o.filter) : m.tau;
   const int trim = trimmed_samples(o.filter, (m.t.back() - m.t.front()) / (m.samples() - 1));
   if (m.samples() <= 2 * trim + mp)
     throw InputError("measurement: " + std::to_string(m.samples()) + " samples, but the filter's ends drop " +

@@ -5,6 +5,9 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <glog/logging.h>
+
+#include <mutex>
 #include <nlohmann/json.hpp>
 
 #include "ilc/identify/synthetic.hpp"
@@ -18,21 +21,26 @@ namespace {
 
 using json = nlohmann::json;
 
-// The synthetic experiment's fixed settings (documented in the README): joint limits and the PD
-// law suit the paper's 2-link arm; a general arm's come with the model issue.
-ExcitationSpec default_excitation(int n, std::uint64_t seed) {
+// The scenario's identification section, with its per-joint defaults filled in.
+ExcitationSpec excitation_spec(const IdentificationSpec& I, int n, std::uint64_t seed) {
   ExcitationSpec e;
-  e.q_min = Vec::Constant(n, -1.5);
-  e.q_max = Vec::Constant(n, 1.5);
-  e.dq_max = Vec::Constant(n, 3.0);
+  e.harmonics = I.harmonics;
+  e.period = I.period;
+  e.q_min = I.q_min.size() ? I.q_min : Vec::Constant(n, -1.5);
+  e.q_max = I.q_max.size() ? I.q_max : Vec::Constant(n, 1.5);
+  e.dq_max = I.dq_max.size() ? I.dq_max : Vec::Constant(n, 3.0);
+  e.max_evaluations = I.design_evals;
   e.seed = seed;
   return e;
 }
 
-SyntheticSpec default_synthetic(int n, double q_noise, double tau_noise, std::uint64_t seed) {
+SyntheticSpec synthetic_spec(const IdentificationSpec& I, int n, double q_noise, double tau_noise,
+                             std::uint64_t seed) {
   SyntheticSpec s;
-  s.pd.kp = Vec::Constant(n, 400.0);
-  s.pd.kd = Vec::Constant(n, 40.0);
+  s.pd.kp = I.kp.size() ? I.kp : Vec::Constant(n, 400.0);
+  s.pd.kd = I.kd.size() ? I.kd : Vec::Constant(n, 40.0);
+  s.sample_step = I.sample_step;
+  s.duration = I.duration;
   s.q_noise = q_noise;
   s.tau_noise = tau_noise;
   s.seed = seed;
@@ -89,8 +97,11 @@ std::string num(double v) {
 void IdentifyOptions::validate() const {
   if (method != "least-squares" && method != "output-error" && method != "both")
     throw InputError("--method: expected least-squares, output-error or both, got '" + method + "'");
-  if (!(q_noise >= 0.0) || !std::isfinite(q_noise)) throw InputError("--noise: must be >= 0 and finite");
-  if (!(tau_noise >= 0.0) || !std::isfinite(tau_noise)) throw InputError("--torque-noise: must be >= 0 and finite");
+  if (q_noise && (!(*q_noise >= 0.0) || !std::isfinite(*q_noise))) throw InputError("--noise: must be >= 0 and finite");
+  if (tau_noise && (!(*tau_noise >= 0.0) || !std::isfinite(*tau_noise)))
+    throw InputError("--torque-noise: must be >= 0 and finite");
+  if (!data.empty() && (q_noise || tau_noise))
+    throw InputError("--noise and --torque-noise: only for synthetic data, not with --data");
   if (cutoff_hz && (!(*cutoff_hz > 0.0) || !std::isfinite(*cutoff_hz)))
     throw InputError("--cutoff: must be a positive frequency in Hz");
   if (ilc_draws < 1 || ilc_draws > 10000) throw InputError("--ilc-draws: must be in 1..10000, got " + std::to_string(ilc_draws));
@@ -102,6 +113,12 @@ void IdentifyOptions::validate() const {
 
 IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::string& out) {
   o.validate();
+  static std::once_flag glog_once;  // Ceres logs through glog: once, errors only, to stderr
+  std::call_once(glog_once, [] {
+    FLAGS_logtostderr = true;
+    FLAGS_minloglevel = 2;
+    google::InitGoogleLogging("ilc");
+  });
   check_output_folder(out, "report.json");
   const std::shared_ptr<const Manipulator> arm_ptr = make_arm(s.arm);
   const Manipulator& arm = *arm_ptr;
@@ -111,24 +128,28 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
   // Data: fit record and validation record.
   Measurement fit, val;
   std::optional<SyntheticData> syn, syn_val;
+  double syn_q_noise = NAN, syn_tau_noise = NAN;
   FilterOptions filter;
   OutputErrorOptions oe;
   if (o.data.empty()) {
     std::fprintf(stderr, "ilc identify: designing the excitation (seed %llu)...\n",
                  static_cast<unsigned long long>(o.seed));
-    ExcitationSpec es = default_excitation(n, o.seed);
+    const IdentificationSpec& I = s.identification;
+    const double qn = o.q_noise.value_or(I.q_noise), tn = o.tau_noise.value_or(I.tau_noise);
+    syn_q_noise = qn;
+    syn_tau_noise = tn;
+    ExcitationSpec es = excitation_spec(I, n, o.seed);
     res.excitation = design_excitation(arm, es);
     es.seed = o.seed + 1;
     const ExcitationDesign val_design = design_excitation(arm, es);
-    syn = simulate_excitation(arm, arm.theta(), res.excitation->excitation,
-                              default_synthetic(n, o.q_noise, o.tau_noise, o.seed));
-    syn_val = simulate_excitation(arm, arm.theta(), val_design.excitation,
-                                  default_synthetic(n, o.q_noise, o.tau_noise, o.seed + 1));
+    const SyntheticSpec ss = synthetic_spec(I, n, qn, tn, o.seed);
+    syn = simulate_excitation(arm, arm.theta(), res.excitation->excitation, ss);
+    syn_val = simulate_excitation(arm, arm.theta(), val_design.excitation, synthetic_spec(I, n, qn, tn, o.seed + 1));
     fit = syn->measured;
     val = syn_val->measured;
     res.truth = arm.theta();
-    filter.cutoff_hz = o.cutoff_hz.value_or(10.0 * es.harmonics / es.period);
-    oe.pd = default_synthetic(n, 0, 0, 0).pd;
+    filter.cutoff_hz = o.cutoff_hz.value_or(I.cutoff_hz > 0 ? I.cutoff_hz : 10.0 * es.harmonics / es.period);
+    oe.pd = ss.pd;
     oe.reference = tracking(res.excitation->excitation);
     oe.x0 = syn->x0;
   } else {
@@ -140,9 +161,10 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
                        std::to_string(kMinSamples) + ", so the log needs " + std::to_string(4 * kMinSamples));
     fit = slice(all, 0, nf);
     val = slice(all, nf, nv);
-    filter.cutoff_hz = o.cutoff_hz.value_or(20.0);
-    oe.segment_seconds = 0.5;  // about twice the arm's open-loop time constant sqrt(r / g)
+    filter.cutoff_hz = o.cutoff_hz.value_or(s.identification.cutoff_hz > 0 ? s.identification.cutoff_hz : 20.0);
+    oe.segment_seconds = s.identification.segment_seconds;
   }
+  filter.order = s.identification.filter_order;
   oe.filter = filter;
 
   LeastSquaresOptions lo;
@@ -151,6 +173,12 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
   lo.loss_scale = o.loss_scale;
   std::fprintf(stderr, "ilc identify: least squares on %d samples...\n", fit.samples());
   const Estimate ls = least_squares(arm, fit, lo, Vec::Zero(m));
+  // Refuse data that do not excite theta: the estimates would be arbitrary. 1e8 lets noise of
+  // 1e-8 of the torque move theta by 100%.
+  if (!(ls.jacobian_condition < 1e8))
+    throw InputError((o.data.empty() ? std::string("synthetic data") : o.data) +
+                     ": the record does not excite every parameter: the regressor stacked over its samples has "
+                     "condition number " + num(ls.jacobian_condition) + " (limit 1e8)");
   if (o.method != "output-error") res.estimates.push_back(ls);
   if (o.method != "least-squares") {
     std::fprintf(stderr, "ilc identify: output error from the least-squares estimate...\n");
@@ -180,6 +208,39 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
   const std::filesystem::path dir = staged.path();
   write_measurement_csv((dir / "data.csv").string(), fit);
   write_measurement_csv((dir / "validation_data.csv").string(), val);
+  {  // the fitted residuals: least squares' filtered torque minus W theta (interior samples, else
+     // empty), output error's simulated minus measured q
+    const int fit_trim = trimmed_samples(filter, sample_step(fit));
+    const Kinematics k = estimate_kinematics(fit, filter);
+    const Mat tau = filtered_torque(fit, filter);
+    std::vector<Mat> q_sim;
+    for (const Estimate& e : res.estimates)
+      if (e.method == "output-error") q_sim.push_back(simulate_output(arm, fit, oe, e.theta, nullptr));
+    std::string csv = "t";
+    for (const Estimate& e : res.estimates)
+      for (int j = 1; j <= n; ++j)
+        csv += e.method == "least-squares" ? ",tau_residual_" + std::to_string(j) : ",q_residual_" + std::to_string(j);
+    csv += "\n";
+    Mat W(n, m);
+    for (int i = 0; i < fit.samples(); ++i) {
+      csv += num(fit.t[static_cast<size_t>(i)]);
+      const bool interior = i >= fit_trim && i < fit.samples() - fit_trim;
+      if (interior)
+        arm.regressor(k.q.row(i).transpose(), k.dq.row(i).transpose(), k.dq.row(i).transpose(), k.ddq.row(i).transpose(), W);
+      size_t oe_index = 0;
+      for (const Estimate& e : res.estimates) {
+        if (e.method == "least-squares") {
+          const Vec r = interior ? Vec(tau.row(i).transpose() - W * e.theta) : Vec();
+          for (int j = 0; j < n; ++j) csv += interior ? "," + num(r[j]) : std::string(",");
+        } else {
+          const Mat& qs = q_sim[oe_index++];
+          for (int j = 0; j < n; ++j) csv += "," + num(qs(i, j) - fit.q(i, j));
+        }
+      }
+      csv += "\n";
+    }
+    write_file_atomic((dir / "residuals.csv").string(), csv);
+  }
   {
     std::string csv = "method,parameter,estimate,std_error,truth,relative_error\n";
     for (const Estimate& e : res.estimates)
@@ -226,7 +287,10 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
   rep["samples"] = {{"fit", fit.samples()}, {"validation", val.samples()}, {"step", sample_step(fit)}};
   if (syn) {
     const ExcitationDesign& d = *res.excitation;
-    rep["synthetic"] = {{"q_noise", o.q_noise}, {"tau_noise", o.tau_noise},
+    rep["synthetic"] = {{"q_noise", syn_q_noise}, {"tau_noise", syn_tau_noise}, {"sample_step", s.identification.sample_step},
+                        {"q_min", vec_json(excitation_spec(s.identification, n, 0).q_min)},
+                        {"q_max", vec_json(excitation_spec(s.identification, n, 0).q_max)},
+                        {"dq_max", vec_json(excitation_spec(s.identification, n, 0).dq_max)},
                         {"pd_kp", vec_json(oe.pd.kp)}, {"pd_kd", vec_json(oe.pd.kd)}};
     rep["excitation"] = {{"harmonics", d.excitation.harmonics()}, {"period", d.excitation.period()},
                          {"condition_number", d.condition_number}, {"start_condition_number", d.start_condition_number},
@@ -239,7 +303,7 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
   for (size_t i = 0; i < res.estimates.size(); ++i) {
     const Estimate& e = res.estimates[i];
     json j = {{"method", e.method}, {"theta", vec_json(e.theta)}, {"std_error", vec_json(e.std_error)},
-              {"residual_rms", e.residual_rms}, {"residuals", e.residuals}, {"ceres_iterations", e.iterations},
+              {"residual_rms", e.residual_rms}, {"jacobian_condition", e.jacobian_condition}, {"residuals", e.residuals}, {"ceres_iterations", e.iterations},
               {"ceres_seconds", e.seconds}, {"termination", e.termination}, {"converged", e.converged},
               {"validation_torque_rmse", vec_json(res.validation_rmse[i])}};
     if (res.truth) j["relative_error"] = vec_json(e.theta.cwiseQuotient(*res.truth) - Vec::Ones(m));

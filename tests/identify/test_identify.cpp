@@ -180,6 +180,37 @@ BOOST_AUTO_TEST_CASE(noisy_output_error_within_its_standard_errors) {
   BOOST_CHECK_CLOSE(e.residual_rms, 1e-4, 5.0);  // 6000 residuals: the RMS is within ~2% of sigma
 }
 
+// A start where the arm is unphysical (theta2 = 0.01: M(q) indefinite where cos q2 is large):
+// every evaluation fails, Ceres reports failure, and the estimate says so without a covariance.
+BOOST_AUTO_TEST_CASE(output_error_from_an_unphysical_start_fails_cleanly) {
+  const SyntheticData d = simulate_excitation(arm(), arm().theta(), design().excitation, synthetic(0, 0, 1.0));
+  Vec bad = arm().theta();
+  bad[1] = 0.01;
+  const Estimate e = output_error(arm(), d.measured, closed_loop(d), bad);
+  BOOST_TEST_MESSAGE("termination: " << e.termination);
+  BOOST_CHECK(!e.converged);
+  BOOST_CHECK(std::isnan(e.std_error[0]));
+}
+
+// Outliers in the torque (every 50th sample off by 5 N m): Huber's loss at 0.05 N m keeps the
+// estimate near the truth where plain least squares is pulled away. Measured on this seed: plain
+// 6.8e-3 worst relative error, Huber 6.9e-5 (with the torque filtered as for plain least squares,
+// Huber gave 8.3e-3: hence the raw torque); the check asks for a factor of 10.
+BOOST_AUTO_TEST_CASE(huber_loss_resists_torque_outliers) {
+  SyntheticData d = simulate_excitation(arm(), arm().theta(), design().excitation, synthetic(1e-5, 1e-3));
+  for (int i = 0; i < d.measured.samples(); i += 50) d.measured.tau(i, i % 100 == 0 ? 0 : 1) += 5.0;
+  LeastSquaresOptions plain, huber;
+  plain.filter.cutoff_hz = huber.filter.cutoff_hz = 5.0;
+  huber.loss = "huber";
+  huber.loss_scale = 0.05;
+  const Vec tp = least_squares(arm(), d.measured, plain, Vec::Zero(3)).theta;
+  const Vec th = least_squares(arm(), d.measured, huber, Vec::Zero(3)).theta;
+  const double ep = (tp.cwiseQuotient(arm().theta()) - Vec::Ones(3)).cwiseAbs().maxCoeff();
+  const double eh = (th.cwiseQuotient(arm().theta()) - Vec::Ones(3)).cwiseAbs().maxCoeff();
+  BOOST_TEST_MESSAGE("worst relative error: plain " << ep << ", Huber " << eh);
+  BOOST_CHECK_LT(eh, ep / 10);
+}
+
 // Ceres's gradient checker (Ridders' numeric differentiation) on both residuals. Torque
 // residual: linear, so only rounding: 1e-9 entry by entry. Output residual: simulations at rtol
 // 1e-11; Ceres compares entry by entry, and entries near a simulation's start (1e-7 of the
@@ -249,6 +280,50 @@ BOOST_AUTO_TEST_CASE(warm_start_of_the_runner) {
   BOOST_CHECK_THROW(run_learning(s, Vec::Zero(2), o), InputError);
 }
 
+std::string paper_with(const std::string& from, const std::string& to) {
+  std::string y = paper_scenario_yaml();
+  const size_t start = y.find(from);
+  BOOST_REQUIRE_MESSAGE(start != std::string::npos, "no line " + from);
+  return y.substr(0, start) + to + y.substr(y.find('\n', start));
+}
+
+// The scenario's identification section: refused with the field named, and every key written by
+// scenario_to_yaml reads back the same.
+BOOST_AUTO_TEST_CASE(identification_section_is_validated_and_round_trips) {
+  const std::vector<std::pair<std::pair<std::string, std::string>, std::string>> bad = {
+      {{"  harmonics: 5", "  harmonics: 0"}, "identification.harmonics"},
+      {{"  q_min: [-1.5, -1.5]", "  q_min: [-1.5, 2.0]"}, "identification.q_min[1]"},
+      {{"  q_min: [-1.5, -1.5]", "  q_min: [-1.5]"}, "identification.q_min has 1 entries"},
+      {{"  kp: [400, 400]", "  kp: [400, -1]"}, "identification.kp[1]"},
+      {{"  filter_order: 4", "  filter_order: 3"}, "identification.filter_order"},
+      {{"  cutoff_hz: 0 ", "  cutoff_hz: 300 "}, "identification.cutoff_hz"},
+      {{"  sample_step: 0.002", "  sample_step: 0.5"}, "identification.sample_step"},
+      {{"  segment_seconds: 0.5", "  segment_seconds: 0"}, "identification.segment_seconds"},
+      {{"  duration: 0 ", "  durations: 0 "}, "durations"},
+  };
+  for (const auto& [edit, field] : bad) {
+    try {
+      const Scenario s = parse_scenario(paper_with(edit.first, edit.second), "test.yaml");
+      validate(s);
+      BOOST_ERROR("accepted " + edit.second);
+    } catch (const InputError& e) {
+      BOOST_TEST_INFO(e.what());
+      BOOST_CHECK(std::string(e.what()).find(field) != std::string::npos);
+    }
+  }
+  Scenario s = paper_scenario();
+  s.identification.kp = Vec::Constant(2, 123.5);
+  s.identification.cutoff_hz = 7.25;
+  s.identification.duration = 12.0;
+  const Scenario r = parse_scenario(scenario_to_yaml(s), "round trip");
+  const IdentificationSpec &a = s.identification, &b = r.identification;
+  BOOST_CHECK(a.kp == b.kp && a.kd == b.kd && a.q_min == b.q_min && a.q_max == b.q_max && a.dq_max == b.dq_max);
+  BOOST_CHECK(a.harmonics == b.harmonics && a.period == b.period && a.design_evals == b.design_evals);
+  BOOST_CHECK(a.sample_step == b.sample_step && a.duration == b.duration && a.q_noise == b.q_noise &&
+              a.tau_noise == b.tau_noise && a.cutoff_hz == b.cutoff_hz && a.filter_order == b.filter_order &&
+              a.segment_seconds == b.segment_seconds);
+}
+
 // The program: bad options and bad data are refused with exit code 2 and the field named; a
 // short scenario runs end to end and writes every output.
 BOOST_AUTO_TEST_CASE(program_refuses_bad_input) {
@@ -268,6 +343,17 @@ BOOST_AUTO_TEST_CASE(program_refuses_bad_input) {
   BOOST_TEST_INFO(c.out);
   BOOST_CHECK(c.out.find("row 3") != std::string::npos && c.out.find("column q2") != std::string::npos);
   BOOST_CHECK(!fs::exists(scratch("bad_out")));
+  // a log that does not excite theta (the arm at rest) is refused, not estimated
+  const fs::path flat = scratch("flat").string() + ".csv";
+  {
+    std::ofstream f(flat);
+    f << "t,q1,q2,tau1,tau2\n";
+    for (int i = 0; i < 400; ++i) f << i * 0.01 << ",0.1,0.2,9,3\n";
+  }
+  c = run("identify --data " + flat.string() + " --no-compare --no-plots --out " + scratch("flat_out").string());
+  BOOST_CHECK_EQUAL(c.code, 2);
+  BOOST_TEST_INFO(c.out);
+  BOOST_CHECK(c.out.find("does not excite") != std::string::npos);
   // a folder that is not an earlier identification is never replaced
   const fs::path mine = scratch("mine");
   fs::create_directories(mine);
@@ -289,12 +375,15 @@ BOOST_AUTO_TEST_CASE(program_end_to_end_on_a_short_scenario) {
     const size_t st = y.find("  store: [19, 20]");
     BOOST_REQUIRE(st != std::string::npos);
     y.replace(st, std::string("  store: [19, 20]").size(), "  store: [2]");
+    const size_t kp = y.find("  kp: [400, 400]");
+    BOOST_REQUIRE(kp != std::string::npos);
+    y.replace(kp, std::string("  kp: [400, 400]").size(), "  kp: [300, 300]");
     std::ofstream(scenario) << y;
   }
   Command c = run("identify " + scenario.string() + " --ilc-draws 2 --no-plots --out " + dir.string());
   BOOST_TEST_INFO(c.out);
   BOOST_REQUIRE_EQUAL(c.code, 0);
-  for (const char* f : {"report.json", "estimates.csv", "data.csv", "validation_data.csv", "validation_torque.csv",
+  for (const char* f : {"report.json", "estimates.csv", "residuals.csv", "data.csv", "validation_data.csv", "validation_torque.csv",
                         "learned_theta.csv", "j_history.csv"})
     BOOST_CHECK_MESSAGE(fs::exists(dir / f), f);
   std::ifstream in(dir / "report.json");
@@ -308,6 +397,7 @@ BOOST_AUTO_TEST_CASE(program_end_to_end_on_a_short_scenario) {
   BOOST_CHECK_EQUAL(r["comparison"]["draws"][0]["J_cold"].size(), 3u);
   BOOST_CHECK_EQUAL(r["comparison"]["draws"][1]["seed"].get<long long>(), r["scenario"]["run"]["seed"].get<long long>() + 1);
   BOOST_CHECK_GT(r["sensitivity_cost"]["ratio"].get<double>(), 1.0);
+  BOOST_CHECK_EQUAL(r["synthetic"]["pd_kp"][0].get<double>(), 300.0);  // the scenario's section is used
   // the log path: the data just written, read back as a user's log
   const fs::path from_log = scratch("from_log");
   c = run("identify --data " + (dir / "data.csv").string() + " --no-compare --no-plots --method least-squares --out " +

@@ -229,6 +229,26 @@ void parse_tuning(const Field& f, TuningSpec& T) {
   if (f.has("local_fraction")) T.local_fraction = f.at("local_fraction").num();
 }
 
+void parse_identification(const Field& f, IdentificationSpec& I) {
+  f.map_with({"harmonics", "period", "q_min", "q_max", "dq_max", "design_evals", "kp", "kd", "sample_step",
+              "duration", "q_noise", "tau_noise", "cutoff_hz", "filter_order", "segment_seconds"});
+  if (f.has("harmonics")) I.harmonics = static_cast<int>(f.at("harmonics").integer(1, 50));
+  if (f.has("period")) I.period = f.at("period").num();
+  if (f.has("q_min")) I.q_min = f.at("q_min").vec();
+  if (f.has("q_max")) I.q_max = f.at("q_max").vec();
+  if (f.has("dq_max")) I.dq_max = f.at("dq_max").vec();
+  if (f.has("design_evals")) I.design_evals = static_cast<int>(f.at("design_evals").integer(1, 100000000L));
+  if (f.has("kp")) I.kp = f.at("kp").vec();
+  if (f.has("kd")) I.kd = f.at("kd").vec();
+  if (f.has("sample_step")) I.sample_step = f.at("sample_step").num();
+  if (f.has("duration")) I.duration = f.at("duration").num();
+  if (f.has("q_noise")) I.q_noise = f.at("q_noise").num();
+  if (f.has("tau_noise")) I.tau_noise = f.at("tau_noise").num();
+  if (f.has("cutoff_hz")) I.cutoff_hz = f.at("cutoff_hz").num();
+  if (f.has("filter_order")) I.filter_order = static_cast<int>(f.at("filter_order").integer(2, 8));
+  if (f.has("segment_seconds")) I.segment_seconds = f.at("segment_seconds").num();
+}
+
 Scenario parse_scenario(const std::string& yaml_text, const std::string& source) {
   YAML::Node root;
   try {
@@ -239,7 +259,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
   try {
     const Field top{root, ""};
     top.map_with({"name", "arm", "references", "initial_state", "disturbance", "controller",
-                  "time", "solver", "run", "limits", "tuning"});
+                  "time", "solver", "run", "limits", "tuning", "identification"});
     Scenario s;
     if (top.has("name")) s.name = top.at("name").str();
 
@@ -343,6 +363,7 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     }
     if (top.has("limits")) parse_limits(top.at("limits"), s.limits);
     if (top.has("tuning")) parse_tuning(top.at("tuning"), s.tuning);
+    if (top.has("identification")) parse_identification(top.at("identification"), s.identification);
     validate(s);
     return s;
   } catch (const InputError& e) {
@@ -498,6 +519,23 @@ std::string scenario_to_yaml(const Scenario& s, const std::string& comment) {
     t["max_seconds"] = T.max_seconds;
     t["run_seconds"] = T.run_seconds;
     t["local_fraction"] = T.local_fraction;
+  }
+  {  // identification: every key, so a written scenario needs no defaults to read back the same
+    const IdentificationSpec& I = s.identification;
+    YAML::Node t = r["identification"];
+    t["harmonics"] = I.harmonics;
+    t["period"] = I.period;
+    for (const auto& [name, v] : {std::pair{"q_min", &I.q_min}, {"q_max", &I.q_max}, {"dq_max", &I.dq_max},
+                                  {"kp", &I.kp}, {"kd", &I.kd}})
+      if (v->size() > 0) t[name] = seq(*v);
+    t["design_evals"] = I.design_evals;
+    t["sample_step"] = I.sample_step;
+    t["duration"] = I.duration;
+    t["q_noise"] = I.q_noise;
+    t["tau_noise"] = I.tau_noise;
+    t["cutoff_hz"] = I.cutoff_hz;
+    t["filter_order"] = I.filter_order;
+    t["segment_seconds"] = I.segment_seconds;
   }
   YAML::Emitter out;
   out.SetDoublePrecision(17);  // every double reads back to the same value

@@ -18,7 +18,9 @@ struct Estimate {
   std::string method;        // "least-squares" | "output-error"
   Vec theta;                 // m
   Vec std_error;             // m, sqrt of the covariance's diagonal
-  Mat covariance;            // m x m, Ceres's (J^T J)^-1 scaled by the residual variance
+  Mat covariance;            // m x m, Ceres's (J^T J)^-1 scaled by the residual variance; NaN
+                             // when the Jacobian cannot be evaluated or is rank deficient
+  double jacobian_condition = 0.0;  // of the residuals' Jacobian at theta (NaN: not evaluable)
   double residual_rms = 0.0; // of the fitted residuals (N m or rad)
   int residuals = 0;
   int iterations = 0;        // Ceres's

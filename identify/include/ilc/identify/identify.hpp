@@ -18,11 +18,12 @@ namespace ilc::identify {
 struct IdentifyOptions {
   std::string data;              // a user's log (CSV); empty: synthetic data of the scenario's arm
   std::string method = "both";   // least-squares | output-error | both
-  double q_noise = 1e-4;         // rad, synthetic position noise (standard deviation)
-  double tau_noise = 1e-2;       // N m, synthetic torque noise
+  // Synthetic noise (standard deviations, rad and N m); unset: the scenario's identification section.
+  std::optional<double> q_noise, tau_noise;
   std::uint64_t seed = 1;        // excitation design (seed), noise (seed), validation (seed + 1)
-  // Filter cutoff; unset: 10 x the excitation's top harmonic for synthetic data (keeps the
-  // excitation, drops most noise), 20 Hz for a log.
+  // Filter cutoff; unset: the scenario's identification.cutoff_hz, whose 0 means 10 x the
+  // excitation's top harmonic for synthetic data (keeps the excitation, drops most noise) and
+  // 20 Hz for a log.
   std::optional<double> cutoff_hz;
   std::string loss = "none";     // least squares' robust loss: none | huber | cauchy
   double loss_scale = 1.0;       // N m

@@ -12,6 +12,7 @@
 #include "ilc/model/planar_2link.hpp"
 #include "ilc/plant/cvodes_plant.hpp"
 #include "ilc/plant/disturbance.hpp"
+#include "ilc/sim/identification_spec.hpp"
 #include "ilc/sim/tuning_spec.hpp"
 #include "ilc/trajectory/reference.hpp"
 
@@ -60,6 +61,7 @@ struct Scenario {
   std::vector<Mat> disturbance_shapes;
   ArmLimits limits;    // the tuner's constraints; also reported by `ilc simulate`
   TuningSpec tuning;   // what `ilc tune` searches; ignored by the other commands
+  IdentificationSpec identification;  // what `ilc identify` does; ignored by the other commands
 
   int dof() const;
 };

@@ -1,0 +1,28 @@
+// The scenario's `identification` section (what `ilc identify` does on synthetic data), as plain
+// data. The library only parses and validates it; identify/ gives it meaning. Every key is
+// optional; see examples/paper_2link/scenario.yaml.
+#pragma once
+
+#include "ilc/core/types.hpp"
+
+namespace ilc {
+
+struct IdentificationSpec {
+  // The excitation: a Fourier series per joint, designed within these joint limits.
+  int harmonics = 5;
+  double period = 10.0;      // s
+  Vec q_min, q_max, dq_max;  // rad, rad/s, one per joint; empty: -1.5, 1.5, 3 for every joint
+  int design_evals = 3000;   // NLopt evaluations of the design
+  // The synthetic experiment: the true arm under a PD law, sampled, with noise.
+  Vec kp, kd;                // one per joint; empty: 400 and 40 for every joint
+  double sample_step = 0.002;  // s
+  double duration = 0.0;       // s; 0: one period
+  double q_noise = 1e-4;       // rad (standard deviation); ilc identify --noise overrides
+  double tau_noise = 1e-2;     // N m; --torque-noise overrides
+  // Preprocessing and output error.
+  double cutoff_hz = 0.0;      // 0: 10 x the top harmonic (synthetic), 20 Hz (a log); --cutoff overrides
+  int filter_order = 4;        // even, 2..8
+  double segment_seconds = 0.5;  // output error on a log: open-loop segments of this length
+};
+
+}  // namespace ilc
