@@ -36,6 +36,9 @@ int main(int argc, char** argv) {
                 "(default: the scenario's run.store, else the last two)")
       ->delimiter(',');
   s->add_flag("!--no-plots", sim.plots, "Do not make the PNG plots (gnuplot is then not needed)");
+  s->add_option("--threads", sim.threads,
+                "Threads for the schemes, which run side by side (default: all cores); results do not depend on it")
+      ->check(CLI::Range(0, 256));
   s->add_option("--replay", sim.replay,
                 "Replay the random numbers of a draws.csv exactly instead of drawing from the seed")
       ->check(CLI::ExistingFile);

@@ -69,14 +69,22 @@ int simulate(const SimulateOptions& o) {
   const bool tty = isatty(STDERR_FILENO);
   std::vector<RunResult> runs;
   try {
-    for (Scheme scheme : schemes) {
-      runs.push_back(run_scheme(s, scheme, draws, [&](const IterationRecord& r, int total) {
-        std::fprintf(stderr, "%s%-18s k = %3d of %d  J = %.3e  steps = %ld%s",
-                     tty ? "\r" : "", to_string(r.scheme).c_str(), r.k, total - 1, r.J,
-                     r.stats.steps, tty ? "   " : "\n");
-        if (tty && r.k == total - 1) std::fputc('\n', stderr);
-      }));
-    }
+    // The schemes run side by side (one thread each); the progress line shows each one's k.
+    std::vector<int> done(schemes.size(), -1);
+    runs = run_schemes(s, schemes, draws, [&](const IterationRecord& r, int total) {
+      const size_t i = static_cast<size_t>(std::find(schemes.begin(), schemes.end(), r.scheme) - schemes.begin());
+      done[i] = r.k;
+      if (!tty) {
+        std::fprintf(stderr, "%-18s k = %3d of %d  J = %.3e  steps = %ld\n", to_string(r.scheme).c_str(), r.k,
+                     total - 1, r.J, r.stats.steps);
+        return;
+      }
+      std::fputc('\r', stderr);
+      for (size_t j = 0; j < schemes.size(); ++j)
+        std::fprintf(stderr, "%s%s k = %3d of %d", j ? "   " : "", to_string(schemes[j]).c_str(), std::max(done[j], 0),
+                     total - 1);
+      if (std::all_of(done.begin(), done.end(), [&](int k) { return k == total - 1; })) std::fputc('\n', stderr);
+    }, {}, o.threads);
     info.wall_seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     // Every output, plots included, appears at once or not at all.

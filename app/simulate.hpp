@@ -16,6 +16,7 @@ struct SimulateOptions {
   bool plots = true;
   std::string replay;            // draws.csv to replay instead of drawing from the seed
   std::vector<int> store;        // iterations whose signals are written (default: the scenario's)
+  int threads = 0;               // schemes run side by side on this many threads; 0: one per core
   std::string command_line;
 };
 

@@ -1,6 +1,7 @@
 // Wall time of the paper scenario (Section V, 21 iterations) per scheme and both together,
 // median of R runs, with steps and right-hand-side evaluations per iteration and peak memory;
-// with the Lyapunov quadratures (the default) and without them.
+// with the Lyapunov quadratures (the default) and without them; the two schemes one after the
+// other and side by side on two threads (as `ilc simulate` runs them).
 //   build/bench/bench_paper [R=7] [rtol]   (atol = rtol / 100 when rtol is given)
 #include <sys/resource.h>
 
@@ -62,9 +63,19 @@ int main(int argc, char** argv) {
       std::printf("%-20s %12.4f %14.3f %12.0f %12.0f %12.0f\n", to_string(last[i].scheme).c_str(),
                   median(per_scheme[i]), 1e3 * median(per_iter[i]), steps / K, rhs / K, fails / K);
     }
-    std::printf("both schemes: median %.4f s (min %.4f, max %.4f)\n", median(both),
+    std::printf("both schemes, one after the other: median %.4f s (min %.4f, max %.4f)\n", median(both),
                 *std::min_element(both.begin(), both.end()),
                 *std::max_element(both.begin(), both.end()));
+    // What `ilc simulate` does: the schemes side by side, one thread each.
+    std::vector<double> side;
+    for (int r = 0; r < R; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      run_schemes(s, {Scheme::kErrorTracking, Scheme::kInitialRectifying}, draws, {}, opt, 2);
+      side.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+    std::printf("both schemes, side by side (2 threads): median %.4f s (min %.4f, max %.4f), %.2fx faster\n",
+                median(side), *std::min_element(side.begin(), side.end()),
+                *std::max_element(side.begin(), side.end()), median(both) / median(side));
   }
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);

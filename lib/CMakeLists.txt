@@ -35,9 +35,10 @@ set_target_properties(ilc_lib PROPERTIES OUTPUT_NAME ilc)
 target_include_directories(ilc_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+find_package(Threads REQUIRED)
 target_link_libraries(ilc_lib
   PUBLIC Eigen3::Eigen
-  PRIVATE SUNDIALS::cvodes yaml-cpp
+  PRIVATE SUNDIALS::cvodes yaml-cpp Threads::Threads
           $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # header-only: not in the export
 
 # A consumable package: find_package(ilc) then target_link_libraries(app PRIVATE ilc::ilc).

@@ -43,6 +43,32 @@ BOOST_AUTO_TEST_CASE(same_seed_same_metrics_other_seed_other_draws) {
   BOOST_TEST((a.records[2].signals->data == b.records[2].signals->data));  // Eigen: compare whole, as one bool
 }
 
+// The schemes side by side (what ilc simulate does) give exactly the one-after-the-other results;
+// a failure in one scheme is rethrown after both threads finish.
+BOOST_AUTO_TEST_CASE(schemes_side_by_side_equal_one_after_the_other) {
+  Scenario s = paper_scenario();
+  s.iterations = 3;
+  s.store = {2};
+  const Draws d = draw_uniform(s.dof(), s.iterations, s.seed);
+  const std::vector<Scheme> both{Scheme::kErrorTracking, Scheme::kInitialRectifying};
+  int calls = 0;
+  const std::vector<RunResult> side = run_schemes(s, both, d, [&](const IterationRecord&, int) { ++calls; }, {}, 2);
+  BOOST_TEST(calls == 6);
+  BOOST_REQUIRE_EQUAL(side.size(), 2u);
+  for (size_t i = 0; i < 2; ++i) {
+    const RunResult one = run_scheme(s, both[i], d);
+    BOOST_TEST((side[i].scheme == both[i]));
+    for (size_t k = 0; k < one.records.size(); ++k) {
+      BOOST_TEST(side[i].records[k].J == one.records[k].J);
+      BOOST_TEST((side[i].records[k].max_abs_tau == one.records[k].max_abs_tau));
+      BOOST_TEST(side[i].records[k].stats.steps == one.records[k].stats.steps);
+    }
+    BOOST_TEST((side[i].records[2].signals->data == one.records[2].signals->data));
+  }
+  s.solver.max_steps = 10;  // every iteration fails
+  BOOST_CHECK_THROW(run_schemes(s, both, d, {}, {}, 2), SolverError);
+}
+
 BOOST_AUTO_TEST_CASE(both_schemes_start_from_the_drawn_initial_state) {
   Scenario s = paper_scenario();
   s.iterations = 1;

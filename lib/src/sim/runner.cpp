@@ -1,5 +1,10 @@
 #include "ilc/sim/runner.hpp"
 
+#include <atomic>
+#include <exception>
+#include <mutex>
+#include <thread>
+
 #include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
@@ -178,6 +183,39 @@ RunResult run_scheme(const Scenario& s, Scheme scheme, const Draws& draws,
     if (progress) progress(out.records.back(), s.iterations);
   }
   out.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return out;
+}
+
+std::vector<RunResult> run_schemes(const Scenario& s, const std::vector<Scheme>& schemes,
+                                   const Draws& draws, const ProgressFn& progress,
+                                   const RunOptions& options, int threads) {
+  const size_t n = schemes.size();
+  std::vector<RunResult> out(n);
+  std::vector<std::exception_ptr> errors(n);
+  std::mutex progress_mutex;
+  const ProgressFn serial = [&](const IterationRecord& r, int total) {
+    if (!progress) return;
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    progress(r, total);
+  };
+  std::atomic<size_t> next{0};
+  const auto work = [&] {
+    for (size_t i = next++; i < n; i = next++) {
+      try {
+        out[i] = run_scheme(s, schemes[i], draws, serial, options);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  const unsigned hw = std::max(1u, std::thread::hardware_concurrency());
+  const size_t nt = std::min(n, static_cast<size_t>(threads > 0 ? threads : static_cast<int>(hw)));
+  std::vector<std::thread> pool;
+  for (size_t t = 1; t < nt; ++t) pool.emplace_back(work);
+  work();
+  for (std::thread& t : pool) t.join();
+  for (const std::exception_ptr& e : errors)
+    if (e) std::rethrow_exception(e);
   return out;
 }
 

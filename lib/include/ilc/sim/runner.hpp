@@ -97,4 +97,12 @@ using ProgressFn = std::function<void(const IterationRecord&, int total)>;
 RunResult run_scheme(const Scenario& s, Scheme scheme, const Draws& draws,
                      const ProgressFn& progress = {}, const RunOptions& options = {});
 
+// Several schemes on the same draws, each on its own thread (at most `threads`; 0: one per
+// core): they share nothing, so the results are those of run_scheme one after the other, bit for
+// bit. progress is called from the schemes' threads, one call at a time. The first failure (in
+// scheme order) is rethrown once every thread has finished.
+std::vector<RunResult> run_schemes(const Scenario& s, const std::vector<Scheme>& schemes,
+                                   const Draws& draws, const ProgressFn& progress = {},
+                                   const RunOptions& options = {}, int threads = 0);
+
 }  // namespace ilc
