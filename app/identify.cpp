@@ -35,7 +35,7 @@ int identify(const IdentifyCliOptions& o) {
   }
   const std::string out = o.out.empty() ? "results/" + s.name + "_identify" : o.out;
   try {
-    check_output_folder(out, "report.json");
+    check_output_folder(out, "estimates.csv");  // only identify writes it (verify writes report.json too)
   } catch (const std::exception& e) {
     std::cerr << "ilc identify: --out: " << e.what() << "\n";
     return 2;

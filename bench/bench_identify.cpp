@@ -2,7 +2,7 @@
 // experiment of `ilc identify` (the paper's arm, a 10 s excitation sampled every 2 ms, PD law):
 // one plant run without sensitivities, with theta's (3) and with all of p = [theta, kp, kd] (7),
 // closed loop and open loop (measured torque, 0.5 s segments); then least squares and output
-// error. Medians of R runs, ratios from the same run.
+// error. Medians of R runs, all from one invocation (compare figures within a run only).
 //   build/bench/bench_identify [R=9]
 #include <chrono>
 #include <cstdio>
@@ -47,9 +47,7 @@ void plant_run(const Manipulator& arm, const Measurement& m, const OutputErrorOp
   std::vector<double> grid;
   for (double t : m.t)
     if (t <= horizon) grid.push_back(t);
-  Vec x0(2 * n);
-  x0 << m.q.row(0).transpose(), Vec::Zero(n);
-  if (closed) x0 = o.x0;
+  Vec x0 = o.x0;  // closed loop: the excitation's start; open loop: the same true state
   if (ns == 0) {
     plant.integrate(ode, x0.data(), grid, [](int, double, const double*, const double*) {});
   } else {

@@ -6,6 +6,7 @@
 #include "ilc/identify/residuals.hpp"
 
 #include <cmath>
+#include <exception>
 #include <memory>
 #include <optional>
 
@@ -24,34 +25,79 @@ bool TorqueResidual::Evaluate(double const* const* p, double* r, double** J) con
   return true;
 }
 
+namespace {
+
+using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+Vec filtered_state(const Kinematics& k, int i) {
+  Vec x(2 * k.q.cols());
+  x << k.q.row(i).transpose(), k.dq.row(i).transpose();
+  return x;
+}
+
+}  // namespace
+
+// Exceptions must not cross Ceres: a SolverError (an unphysical theta, a failed simulation) is a
+// failed evaluation, which Ceres answers with a shorter step; anything else is kept and rethrown
+// by output_error once Ceres has returned.
+#define ILC_GUARD_EVALUATION(body)            \
+  try {                                       \
+    body                                      \
+  } catch (const SolverError&) {              \
+    return false;                             \
+  } catch (...) {                             \
+    if (!error_) error_ = std::current_exception(); \
+    return false;                             \
+  }
+
 OutputResidual::OutputResidual(const Manipulator& arm, const Measurement& m, const OutputErrorOptions& o)
     : arm_(arm), m_(m), o_(o) {
   set_num_residuals(m.samples() * m.dof());
   mutable_parameter_block_sizes()->push_back(arm.num_params());
+  x0_ = o.x0.size() > 0 ? o.x0 : filtered_state(estimate_kinematics(m, o.filter), 0);
 }
 
 bool OutputResidual::Evaluate(double const* const* p, double* r, double** J) const {
   const Eigen::Map<const Vec> theta(p[0], arm_.num_params());
   Mat jac, q;
-  try {
-    q = simulate_output(arm_, m_, o_, theta, J && J[0] ? &jac : nullptr);
-  } catch (const SolverError&) {
-    return false;  // an unphysical theta or a failed simulation: Ceres shrinks its step
-  }
+  ILC_GUARD_EVALUATION(q = simulate_segment(arm_, m_, o_, theta, x0_, 0, m_.samples(), J && J[0] ? &jac : nullptr, nullptr);)
   const int n = m_.dof();
   for (int i = 0; i < m_.samples(); ++i)
     for (int j = 0; j < n; ++j) r[i * n + j] = q(i, j) - m_.q(i, j);
-  if (J && J[0])
-    Eigen::Map<Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(J[0], jac.rows(), jac.cols()) = jac;
+  if (J && J[0]) Eigen::Map<RowMajor>(J[0], jac.rows(), jac.cols()) = jac;
   return true;
 }
+
+SegmentResidual::SegmentResidual(const Manipulator& arm, const Measurement& m, const OutputErrorOptions& o,
+                                 int first, int count)
+    : arm_(arm), m_(m), o_(o), first_(first), count_(count) {
+  set_num_residuals(count * m.dof());
+  mutable_parameter_block_sizes()->push_back(arm.num_params());
+  mutable_parameter_block_sizes()->push_back(2 * arm.dof());
+}
+
+bool SegmentResidual::Evaluate(double const* const* p, double* r, double** J) const {
+  const int n = m_.dof();
+  const Eigen::Map<const Vec> theta(p[0], arm_.num_params()), x0(p[1], 2 * n);
+  Mat jt, jx, q;
+  const bool want_t = J && J[0], want_x = J && J[1];
+  ILC_GUARD_EVALUATION(q = simulate_segment(arm_, m_, o_, theta, x0, first_, count_, want_t || want_x ? &jt : nullptr,
+                                            want_t || want_x ? &jx : nullptr);)
+  for (int i = 0; i < count_; ++i)
+    for (int j = 0; j < n; ++j) r[i * n + j] = q(i, j) - m_.q(first_ + i, j);
+  if (want_t) Eigen::Map<RowMajor>(J[0], jt.rows(), jt.cols()) = jt;
+  if (want_x) Eigen::Map<RowMajor>(J[1], jx.rows(), jx.cols()) = jx;
+  return true;
+}
+
+#undef ILC_GUARD_EVALUATION
 
 namespace {
 
 // Solves, then fills the estimate with Ceres's covariance scaled by the residual variance
 // sigma^2 = 2 cost / (residuals - m) (Ceres assumes unit-variance residuals).
 Estimate solve(ceres::Problem& problem, Vec& theta, int residuals, int max_iterations,
-               const std::string& method) {
+               const std::string& method, int nuisance_parameters = 0) {
   ceres::Solver::Options so;
   so.linear_solver_type = ceres::DENSE_QR;
   so.max_num_iterations = max_iterations;
@@ -67,15 +113,15 @@ Estimate solve(ceres::Problem& problem, Vec& theta, int residuals, int max_itera
   e.method = method;
   e.theta = theta;
   e.residuals = residuals;
-  e.iterations = static_cast<int>(summary.iterations.size()) - 1;
+  e.iterations = std::max(0, static_cast<int>(summary.iterations.size()) - 1);
   e.seconds = summary.total_time_in_seconds;
   e.termination = summary.message;
   e.converged = summary.termination_type == ceres::CONVERGENCE;
   const int m = static_cast<int>(theta.size());
-  const double dof = std::max(1, residuals - m);
+  const double dof = std::max(1, residuals - m - nuisance_parameters);
   e.residual_rms = std::sqrt(2.0 * summary.final_cost / residuals);
   const double sigma2 = 2.0 * summary.final_cost / dof;
-  e.covariance = Mat::Constant(m, m, NAN);
+  e.covariance = e.covariance_white = Mat::Constant(m, m, NAN);
   e.std_error = Vec::Constant(m, NAN);
   // The Jacobian at the solution, for its condition number; Ceres's covariance only when it can
   // be evaluated (Ceres 2.1 crashes computing a covariance whose Jacobian evaluation fails).
@@ -91,7 +137,8 @@ Estimate solve(ceres::Problem& problem, Vec& theta, int residuals, int max_itera
     for (int k = crs.rows[r]; k < crs.rows[r + 1]; ++k) J(r, crs.cols[k]) = crs.values[k];
   const Eigen::JacobiSVD<Mat> svd(J);
   const Vec& sv = svd.singularValues();
-  e.jacobian_condition = sv[m - 1] > 0.0 ? sv[0] / sv[m - 1] : HUGE_VAL;
+  const Eigen::Index last = sv.size() - 1;
+  e.jacobian_condition = sv[last] > 0.0 ? sv[0] / sv[last] : HUGE_VAL;
   if (!(e.jacobian_condition < 1e12)) return e;  // Ceres's own limit for a covariance is 1e14
   ceres::Covariance::Options co;
   co.algorithm_type = ceres::DENSE_SVD;
@@ -100,7 +147,7 @@ Estimate solve(ceres::Problem& problem, Vec& theta, int residuals, int max_itera
   if (cov.Compute(blocks, &problem)) {
     Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> c(m, m);
     cov.GetCovarianceBlock(theta.data(), theta.data(), c.data());
-    e.covariance = sigma2 * c;
+    e.covariance = e.covariance_white = sigma2 * c;
   }
   e.std_error = e.covariance.diagonal().cwiseSqrt();
   return e;
@@ -143,82 +190,150 @@ Estimate least_squares(const Manipulator& arm, const Measurement& m, const Least
   po.cost_function_ownership = ceres::TAKE_OWNERSHIP;
   po.loss_function_ownership = ceres::TAKE_OWNERSHIP;
   ceres::Problem problem(po);
+  std::vector<Mat> Ws;
   Mat W(n, mp);
   int residuals = 0;
   for (int i = trim; i < m.samples() - trim; ++i) {
     arm.regressor(k.q.row(i).transpose(), k.dq.row(i).transpose(), k.dq.row(i).transpose(),
                   k.ddq.row(i).transpose(), W);
+    Ws.push_back(W);
     ceres::LossFunction* loss = nullptr;
     if (o.loss == "huber") loss = new ceres::HuberLoss(o.loss_scale);
     if (o.loss == "cauchy") loss = new ceres::CauchyLoss(o.loss_scale);
     problem.AddResidualBlock(new TorqueResidual(W, tau.row(i).transpose()), loss, theta.data());
     residuals += n;
   }
-  return solve(problem, theta, residuals, 100, "least-squares");
+  Estimate e = solve(problem, theta, residuals, 100, "least-squares");
+  if (o.loss == "none" && e.covariance_white.allFinite()) {
+    // Newey-West: bread B = (sum W_i^T W_i)^-1 (Ceres's unscaled covariance), meat
+    // sum over lags l <= L of (1 - l / (L + 1)) (Gamma_l + Gamma_l^T), Gamma_l = sum_i g_i g_{i+l}^T,
+    // g_i = W_i^T r_i; L = 4 / cutoff seconds, the filter's transient (as trimmed_samples), past
+    // which the filtered residuals' correlation has died out. Measured RMS of error / standard
+    // error over 16 noise seeds: 0.72 (10 s record) and 1.07 (3 s); at 2 / cutoff 0.55 and 0.82.
+    const double dt = (m.t.back() - m.t.front()) / (m.samples() - 1);
+    const int L = static_cast<int>(std::ceil(4.0 / (o.filter.cutoff_hz * dt)));
+    const int N = static_cast<int>(Ws.size());
+    Mat g(mp, N);
+    for (int i = 0; i < N; ++i) g.col(i) = Ws[static_cast<size_t>(i)].transpose() *
+                                            (tau.row(trim + i).transpose() - Ws[static_cast<size_t>(i)] * e.theta);
+    Mat meat = g * g.transpose();
+    for (int l = 1; l <= std::min(L, N - 1); ++l) {
+      const Mat G = g.leftCols(N - l) * g.rightCols(N - l).transpose();
+      meat += (1.0 - static_cast<double>(l) / (L + 1)) * (G + G.transpose());
+    }
+    Mat bread = Mat::Zero(mp, mp);
+    for (const Mat& Wi : Ws) bread += Wi.transpose() * Wi;
+    const Mat B = bread.inverse();
+    e.covariance = B * meat * B;
+    e.std_error = e.covariance.diagonal().cwiseSqrt();
+    e.hac_lags = L;
+  }
+  return e;
 }
 
-Mat simulate_output(const Manipulator& arm, const Measurement& m, const OutputErrorOptions& o,
-                    const Vec& theta, Mat* jacobian) {
-  const int n = arm.dof(), mp = arm.num_params(), N = m.samples();
+std::vector<std::pair<int, int>> segments_of(const Measurement& m, double segment_seconds) {
+  const int N = m.samples();
+  if (!(segment_seconds > 0.0)) return {{0, N}};
   const double dt = (m.t.back() - m.t.front()) / (N - 1);
-  const bool segmented = o.segment_seconds > 0.0;
-  std::optional<Kinematics> k;
-  if (segmented || o.x0.size() == 0) k = estimate_kinematics(m, o.filter);
-  if (!segmented && o.x0.size() > 0) check_size("output_error.x0", o.x0.size(), 2 * n);
+  const int per = std::max(2, static_cast<int>(std::lround(segment_seconds / dt)));
+  std::vector<std::pair<int, int>> s;
+  for (int first = 0; first < N; first += per) s.emplace_back(first, std::min(per, N - first));
+  if (s.size() > 1 && s.back().second < 2) {
+    s[s.size() - 2].second += s.back().second;
+    s.pop_back();
+  }
+  return s;
+}
+
+Mat simulate_segment(const Manipulator& arm, const Measurement& m, const OutputErrorOptions& o,
+                     const Vec& theta, const Vec& x0, int first, int count, Mat* d_theta, Mat* d_x0) {
+  const int n = arm.dof(), mp = arm.num_params();
+  check_size("output_error.x0", x0.size(), 2 * n);
   const bool closed = o.pd.kp.size() > 0;
   SampledSignal ff;
   if (!closed) {
     ff.t0 = m.t.front();
-    ff.dt = dt;
+    ff.dt = (m.t.back() - m.t.front()) / (m.samples() - 1);
     ff.values = m.tau;
   }
   const Vec kp = closed ? o.pd.kp : Vec::Zero(n), kd = closed ? o.pd.kd : Vec::Zero(n);
-  const auto sens = jacobian ? ArmOde::Sensitivities::kTheta : ArmOde::Sensitivities::kNone;
+  const auto sens = d_x0 ? ArmOde::Sensitivities::kThetaAndInitialState
+                         : d_theta ? ArmOde::Sensitivities::kTheta : ArmOde::Sensitivities::kNone;
   ArmOde ode(arm, theta, kp, kd, closed ? o.reference : ArmOde::Reference(), ff, sens);
-  CvodesPlant plant(2 * n, 0, o.solver, jacobian ? mp : 0);
+  const int ns = ode.sens_dim();
+  CvodesPlant plant(2 * n, 0, o.solver, ns);
+  const std::vector<double> grid(m.t.begin() + first, m.t.begin() + first + count);
+  Mat q(count, n);
+  if (ns == 0) {
+    plant.integrate(ode, x0.data(), grid, [&](int i, double, const double* x, const double*) {
+      for (int j = 0; j < n; ++j) q(i, j) = x[j];
+    });
+    return q;
+  }
   std::vector<double> pbar(theta.data(), theta.data() + mp);
-  Mat q(N, n);
-  if (jacobian) jacobian->resize(N * n, mp);
-  const int per = segmented ? std::max(2, static_cast<int>(std::lround(o.segment_seconds / dt))) : N;
-  for (int first = 0; first < N; first += per) {
-    const int count = std::min(per, N - first);
-    if (count < 2) {  // a last lone sample: its own initial state
-      for (int j = 0; j < n; ++j) q(first, j) = k->q(first, j);
-      if (jacobian) jacobian->middleRows(first * n, n).setZero();
-      continue;
+  for (int j = mp; j < ns; ++j) pbar.push_back(std::max(std::abs(x0[j - mp]), 1.0));
+  if (d_theta) d_theta->resize(count * n, mp);
+  if (d_x0) d_x0->resize(count * n, 2 * n);
+  plant.integrate_sens(ode, x0.data(), grid, pbar, [&](int i, double, const double* x, const double* S) {
+    for (int j = 0; j < n; ++j) {
+      q(i, j) = x[j];
+      for (int c = 0; c < mp; ++c) (*d_theta)(i * n + j, c) = S[c * 2 * n + j];
+      if (d_x0)
+        for (int c = 0; c < 2 * n; ++c) (*d_x0)(i * n + j, c) = S[(mp + c) * 2 * n + j];
     }
-    Vec x0(2 * n);
-    if (!segmented && o.x0.size() > 0)
-      x0 = o.x0;
-    else
-      x0 << k->q.row(first).transpose(), k->dq.row(first).transpose();
-    const std::vector<double> grid(m.t.begin() + first, m.t.begin() + first + count);
-    if (jacobian) {
-      plant.integrate_sens(ode, x0.data(), grid, pbar, [&](int i, double, const double* x, const double* S) {
-        for (int j = 0; j < n; ++j) {
-          q(first + i, j) = x[j];
-          for (int c = 0; c < mp; ++c) (*jacobian)((first + i) * n + j, c) = S[c * 2 * n + j];
-        }
-      });
-    } else {
-      plant.integrate(ode, x0.data(), grid, [&](int i, double, const double* x, const double*) {
-        for (int j = 0; j < n; ++j) q(first + i, j) = x[j];
-      });
-    }
+  });
+  return q;
+}
+
+Mat simulate_output(const Manipulator& arm, const Measurement& m, const OutputErrorOptions& o,
+                    const Vec& theta, const Mat& segment_states) {
+  const auto segs = segments_of(m, o.segment_seconds);
+  std::optional<Kinematics> k;
+  if (segment_states.size() == 0 && (o.segment_seconds > 0 || o.x0.size() == 0)) k = estimate_kinematics(m, o.filter);
+  Mat q(m.samples(), arm.dof());
+  for (size_t s = 0; s < segs.size(); ++s) {
+    const auto [first, count] = segs[s];
+    const Vec x0 = segment_states.size() > 0       ? Vec(segment_states.col(static_cast<Eigen::Index>(s)))
+                   : o.segment_seconds == 0 && o.x0.size() > 0 ? o.x0
+                                                              : filtered_state(*k, first);
+    q.middleRows(first, count) = simulate_segment(arm, m, o, theta, x0, first, count, nullptr, nullptr);
   }
   return q;
 }
 
 Estimate output_error(const Manipulator& arm, const Measurement& m, const OutputErrorOptions& o,
                       const Vec& theta0) {
-  check_size("measurement joints", m.dof(), arm.dof());
+  const int n = arm.dof();
+  check_size("measurement joints", m.dof(), n);
   check_size("theta0", theta0.size(), arm.num_params());
   if (o.pd.kp.size() > 0 && !o.reference)
     throw InputError("output_error: a PD law needs its reference trajectory");
   Vec theta = theta0;
   ceres::Problem problem;
-  problem.AddResidualBlock(new OutputResidual(arm, m, o), nullptr, theta.data());
-  return solve(problem, theta, m.samples() * m.dof(), o.max_iterations, "output-error");
+  std::vector<const std::exception_ptr*> errors;
+  Estimate e;
+  if (o.segment_seconds > 0) {
+    const auto segs = segments_of(m, o.segment_seconds);
+    const Kinematics k = estimate_kinematics(m, o.filter);
+    Mat x0s(2 * n, static_cast<Eigen::Index>(segs.size()));
+    for (size_t s = 0; s < segs.size(); ++s) x0s.col(static_cast<Eigen::Index>(s)) = filtered_state(k, segs[s].first);
+    for (size_t s = 0; s < segs.size(); ++s) {
+      auto* r = new SegmentResidual(arm, m, o, segs[s].first, segs[s].second);
+      errors.push_back(&r->error());
+      problem.AddResidualBlock(r, nullptr, theta.data(), x0s.col(static_cast<Eigen::Index>(s)).data());
+    }
+    e = solve(problem, theta, m.samples() * n, o.max_iterations, "output-error",
+              static_cast<int>(x0s.size()));
+    e.segment_states = x0s;
+  } else {
+    auto* r = new OutputResidual(arm, m, o);
+    errors.push_back(&r->error());
+    problem.AddResidualBlock(r, nullptr, theta.data());
+    e = solve(problem, theta, m.samples() * n, o.max_iterations, "output-error");
+  }
+  for (const std::exception_ptr* err : errors)
+    if (*err) std::rethrow_exception(*err);
+  return e;
 }
 
 Vec torque_rmse(const Manipulator& arm, const Measurement& m, const FilterOptions& f,

@@ -17,7 +17,19 @@
 #include "ilc/io/results.hpp"
 
 namespace ilc::identify {
+
+std::uint64_t validation_seed(std::uint64_t seed) {
+  std::uint64_t z = seed + 0x9E3779B97F4A7C15ull;  // splitmix64: far from seed + 1, the next run's
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return (z ^ (z >> 31)) >> 11;  // 53 bits: a seed the command line can give back
+}
+
 namespace {
+
+// Only ilc identify writes this file: an earlier identification folder may be replaced, a
+// verify report's (report.json too) may not.
+constexpr const char* kMarker = "estimates.csv";
 
 using json = nlohmann::json;
 
@@ -113,13 +125,16 @@ void IdentifyOptions::validate() const {
 
 IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::string& out) {
   o.validate();
-  static std::once_flag glog_once;  // Ceres logs through glog: once, errors only, to stderr
-  std::call_once(glog_once, [] {
+  static std::once_flag glog_once;  // Ceres logs through glog: errors only, to stderr, unless the
+  std::call_once(glog_once, [] {     // host program set glog up itself
+    if (google::IsGoogleLoggingInitialized()) return;
     FLAGS_logtostderr = true;
     FLAGS_minloglevel = 2;
     google::InitGoogleLogging("ilc");
   });
-  check_output_folder(out, "report.json");
+  if (o.compare && o.ilc_draws > 1 && !s.draws.empty())
+    throw InputError("--ilc-draws: the scenario gives its random numbers explicitly (run.draws): use --ilc-draws 1");
+  check_output_folder(out, kMarker);
   const std::shared_ptr<const Manipulator> arm_ptr = make_arm(s.arm);
   const Manipulator& arm = *arm_ptr;
   const int n = arm.dof(), m = arm.num_params();
@@ -140,11 +155,11 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
     syn_tau_noise = tn;
     ExcitationSpec es = excitation_spec(I, n, o.seed);
     res.excitation = design_excitation(arm, es);
-    es.seed = o.seed + 1;
+    es.seed = validation_seed(o.seed);
     const ExcitationDesign val_design = design_excitation(arm, es);
     const SyntheticSpec ss = synthetic_spec(I, n, qn, tn, o.seed);
     syn = simulate_excitation(arm, arm.theta(), res.excitation->excitation, ss);
-    syn_val = simulate_excitation(arm, arm.theta(), val_design.excitation, synthetic_spec(I, n, qn, tn, o.seed + 1));
+    syn_val = simulate_excitation(arm, arm.theta(), val_design.excitation, synthetic_spec(I, n, qn, tn, validation_seed(o.seed)));
     fit = syn->measured;
     val = syn_val->measured;
     res.truth = arm.theta();
@@ -166,6 +181,16 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
   }
   filter.order = s.identification.filter_order;
   oe.filter = filter;
+  // Least squares and the validation RMSE drop trimmed_samples at each end of their records.
+  for (const auto& [what, rec] : {std::pair{"fitted", &fit}, {"validation", &val}}) {
+    const int trim = trimmed_samples(filter, sample_step(*rec)), need = 2 * trim + kMinSamples;
+    if (rec->samples() < need)
+      throw InputError((o.data.empty() ? std::string("synthetic data") : o.data) + ": the " + what + " record has " +
+                       std::to_string(rec->samples()) + " samples; at a " + num(filter.cutoff_hz) +
+                       " Hz cutoff the filter's ends drop " + std::to_string(trim) + " at each end, so it needs " +
+                       std::to_string(need) + (o.data.empty() ? "" : " (the log: " + std::to_string(4 * need) +
+                       ", a quarter validates)") + ", or a higher --cutoff");
+  }
 
   LeastSquaresOptions lo;
   lo.filter = filter;
@@ -181,11 +206,27 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
                      "condition number " + num(ls.jacobian_condition) + " (limit 1e8)");
   if (o.method != "output-error") res.estimates.push_back(ls);
   if (o.method != "least-squares") {
-    std::fprintf(stderr, "ilc identify: output error from the least-squares estimate...\n");
+    std::fprintf(stderr, "ilc identify: output error from the least-squares estimate%s...\n",
+                 oe.segment_seconds > 0 ? " (multiple shooting)" : "");
     res.estimates.push_back(output_error(arm, fit, oe, ls.theta));
-    res.seconds_without_sensitivities = median_seconds([&] { simulate_output(arm, fit, oe, res.estimates.back().theta, nullptr); }, 5);
-    Mat jac;
-    res.seconds_with_sensitivities = median_seconds([&] { simulate_output(arm, fit, oe, res.estimates.back().theta, &jac); }, 5);
+    // The cost of sensitivities: one simulation of the first segment (the whole record in closed
+    // loop) without and with them, at the least-squares theta (output error's may have failed).
+    const auto seg = segments_of(fit, oe.segment_seconds).front();
+    const Vec x0 = oe.x0.size() > 0 && oe.segment_seconds == 0
+                       ? oe.x0
+                       : Vec((Vec(2 * n) << estimate_kinematics(fit, filter).q.row(0).transpose(),
+                              estimate_kinematics(fit, filter).dq.row(0).transpose()).finished());
+    try {
+      Mat dt, dx;
+      res.seconds_without_sensitivities =
+          median_seconds([&] { simulate_segment(arm, fit, oe, ls.theta, x0, seg.first, seg.second, nullptr, nullptr); }, 5);
+      res.seconds_with_sensitivities = median_seconds([&] {
+        simulate_segment(arm, fit, oe, ls.theta, x0, seg.first, seg.second, &dt, oe.segment_seconds > 0 ? &dx : nullptr);
+      }, 5);
+      res.sensitivity_parameters = m + (oe.segment_seconds > 0 ? 2 * n : 0);
+    } catch (const SolverError&) {
+      res.seconds_without_sensitivities = res.seconds_with_sensitivities = NAN;
+    }
   }
   const int trim = trimmed_samples(filter, sample_step(val));
   for (const Estimate& e : res.estimates) {
@@ -199,12 +240,16 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
                  o.ilc_draws, o.ilc_draws > 1 ? "s" : "");
     RunOptions ro;
     ro.quadratures = false;
-    cmp = compare_warm_start(s, res.estimates.back().theta, res.estimates.back().method, o.ilc_draws, ro);
+    // From the last converged estimate (output error's, unless it failed).
+    const Estimate* from = &ls;
+    for (const Estimate& e : res.estimates)
+      if (e.converged) from = &e;
+    cmp = compare_warm_start(s, from->theta, from->method, o.ilc_draws, ro);
     res.comparison = cmp->median;
   }
 
   // Outputs, staged.
-  StagedDirectory staged(out, "report.json");
+  StagedDirectory staged(out, kMarker);
   const std::filesystem::path dir = staged.path();
   write_measurement_csv((dir / "data.csv").string(), fit);
   write_measurement_csv((dir / "validation_data.csv").string(), val);
@@ -215,7 +260,13 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
     const Mat tau = filtered_torque(fit, filter);
     std::vector<Mat> q_sim;
     for (const Estimate& e : res.estimates)
-      if (e.method == "output-error") q_sim.push_back(simulate_output(arm, fit, oe, e.theta, nullptr));
+      if (e.method == "output-error") {
+        try {
+          q_sim.push_back(simulate_output(arm, fit, oe, e.theta, e.segment_states));
+        } catch (const SolverError&) {  // a failed estimate: its residuals stay empty
+          q_sim.push_back(Mat::Constant(fit.samples(), n, NAN));
+        }
+      }
     std::string csv = "t";
     for (const Estimate& e : res.estimates)
       for (int j = 1; j <= n; ++j)
@@ -279,8 +330,8 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
   rep["command_line"] = o.command_line;
   rep["data"] = o.data.empty() ? json("synthetic") : json(o.data);
   rep["seed"] = o.seed;
-  rep["seeds"] = {{"excitation", o.seed}, {"noise", o.seed}, {"validation_excitation", o.seed + 1},
-                  {"validation_noise", o.seed + 1}, {"ilc_draws_first", s.seed}};
+  rep["seeds"] = {{"excitation", o.seed}, {"noise", o.seed}, {"validation_excitation", validation_seed(o.seed)},
+                  {"validation_noise", validation_seed(o.seed)}, {"ilc_draws_first", s.seed}};
   rep["output_error"] = {{"loop", oe.pd.kp.size() > 0 ? "closed (PD law of the synthetic experiment)" : "open (measured torque)"},
                          {"segment_seconds", oe.segment_seconds}, {"rtol", oe.solver.rtol}, {"atol", oe.solver.atol}};
   rep["filter"] = {{"cutoff_hz", filter.cutoff_hz}, {"order", filter.order}, {"trimmed_samples_each_end", trim}};
@@ -303,6 +354,10 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
   for (size_t i = 0; i < res.estimates.size(); ++i) {
     const Estimate& e = res.estimates[i];
     json j = {{"method", e.method}, {"theta", vec_json(e.theta)}, {"std_error", vec_json(e.std_error)},
+              {"std_error_white", vec_json(e.covariance_white.diagonal().cwiseSqrt())},
+              {"covariance", e.method == "least-squares" && e.hac_lags > 0
+                                 ? "Newey-West, " + std::to_string(e.hac_lags) + " lags, Ceres's (J^T J)^-1 as the bread"
+                                 : std::string("Ceres, (J^T J)^-1 scaled by the residual variance")},
               {"residual_rms", e.residual_rms}, {"jacobian_condition", e.jacobian_condition}, {"residuals", e.residuals}, {"ceres_iterations", e.iterations},
               {"ceres_seconds", e.seconds}, {"termination", e.termination}, {"converged", e.converged},
               {"validation_torque_rmse", vec_json(res.validation_rmse[i])}};
@@ -315,7 +370,8 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
     rep["sensitivity_cost"] = {{"seconds_without", res.seconds_without_sensitivities},
                                {"seconds_with", res.seconds_with_sensitivities},
                                {"ratio", res.seconds_with_sensitivities / res.seconds_without_sensitivities},
-                               {"parameters", m}, {"runs", 5}, {"statistic", "median"}};
+                               {"parameters", res.sensitivity_parameters}, {"runs", 5}, {"statistic", "median"},
+                               {"simulation", oe.segment_seconds > 0 ? "the first segment" : "the whole record"}};
   if (cmp) rep["comparison"] = json::parse(write_comparison(dir.string(), *cmp, res.truth ? &*res.truth : nullptr, o.plots));
   rep["scenario"] = json::parse(scenario_json_text(s));
   rep["versions"] = json::parse(versions_json_text());

@@ -93,8 +93,9 @@ fs::path scratch(const std::string& name) {
 
 }  // namespace
 
-// The series' closed-form derivatives against central differences of q (and q'); step 1e-5 s:
-// truncation ~1e-10 |q'''|, rounding ~1e-16 / 1e-5: 1e-7 relative to the largest value.
+// The series' closed-form derivatives against central differences of q (and q'); step h = 1e-5 s:
+// truncation h^2 / 6 |q^(3)| <= 2e-11 x 30 (|q^(3)| <= dq_max (omega L)^2 = 30) and rounding
+// eps |q| / h ~ 3e-11: 1e-8 for both.
 BOOST_AUTO_TEST_CASE(fourier_excitation_derivatives) {
   const FourierExcitation& e = design().excitation;
   const double h = 1e-5;
@@ -104,8 +105,8 @@ BOOST_AUTO_TEST_CASE(fourier_excitation_derivatives) {
     e.at(t + h, qp, dqp, a);
     e.at(t - h, qm, dqm, a);
     for (int j = 0; j < 2; ++j) {
-      BOOST_CHECK_SMALL((qp[j] - qm[j]) / (2 * h) - dq[j], 1e-7 * 10);
-      BOOST_CHECK_SMALL((dqp[j] - dqm[j]) / (2 * h) - ddq[j], 1e-7 * 30);
+      BOOST_CHECK_SMALL((qp[j] - qm[j]) / (2 * h) - dq[j], 1e-8);
+      BOOST_CHECK_SMALL((dqp[j] - dqm[j]) / (2 * h) - ddq[j], 1e-8);
     }
   }
   // periodic
@@ -117,7 +118,8 @@ BOOST_AUTO_TEST_CASE(fourier_excitation_derivatives) {
 
 // The design meets the limits on its evaluation points by construction; between them (a grid ten
 // times finer) a peak can exceed them only by the curvature over one evaluation step, which for
-// 5 harmonics of a 10 s period at 200 points per period is below 0.3%: tolerance 1%.
+// 5 harmonics of a 10 s period at 200 points per period is below 0.3% of the range q_max - q_min:
+// tolerance 1% of the range (0.03 rad) and 1% of dq_max.
 BOOST_AUTO_TEST_CASE(excitation_design_meets_limits_and_improves_conditioning) {
   const ExcitationDesign& d = design();
   BOOST_TEST_MESSAGE("condition number " << d.condition_number << " from " << d.start_condition_number);
@@ -214,26 +216,29 @@ BOOST_AUTO_TEST_CASE(huber_loss_resists_torque_outliers) {
 // Ceres's gradient checker (Ridders' numeric differentiation) on both residuals. Torque
 // residual: linear, so only rounding: 1e-9 entry by entry. Output residual: simulations at rtol
 // 1e-11; Ceres compares entry by entry, and entries near a simulation's start (1e-7 of the
-// column's largest and less) carry the solvers' noise, so the probe gets `entrywise` (1e-3 for one
-// simulation, 5e-2 for segments restarting every 0.1 s: measured 4e-4 and 1.3e-2), and the
-// Jacobian as a whole must agree to 1e-6 of each column's largest entry (measured 6e-8, 3e-7).
-void check_output_jacobian(const ceres::CostFunction& r, double* theta, double entrywise, const std::string& what) {
+// column's largest and less) carry the solvers' noise, so the probe gets `entrywise` (1e-3 for the
+// closed loop, 2e-3 for the open-loop segment: measured 4.3e-4 and 6.6e-4), and each Jacobian
+// column as a whole must agree to 1e-6 of its largest entry (measured 6e-8 and 8e-8).
+void check_output_jacobian(const ceres::CostFunction& r, std::vector<double*> params, double entrywise,
+                           const std::string& what) {
   ceres::NumericDiffOptions nd;
   // Ridders' default first step (1% of theta, then grown) reaches theta2 = 0.016, an arm with
   // an indefinite M(q) on this trajectory: the evaluation fails. 0.1% stays physical.
   nd.ridders_relative_initial_step_size = 1e-3;
   ceres::GradientChecker checker(&r, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr), nd);
   ceres::GradientChecker::ProbeResults res;
-  std::vector<double*> params{theta};
   BOOST_CHECK_MESSAGE(checker.Probe(params.data(), entrywise, &res), what << ": " << res.error_log);
-  BOOST_REQUIRE_EQUAL(res.jacobians.size(), 1u);
-  const Mat J = res.jacobians[0], Jn = res.numeric_jacobians[0];
-  for (Eigen::Index c = 0; c < J.cols(); ++c) {
-    const double scale = J.col(c).cwiseAbs().maxCoeff(), err = (J.col(c) - Jn.col(c)).cwiseAbs().maxCoeff();
-    BOOST_TEST_MESSAGE(what << ": column " << c << " largest entry " << scale << ", largest difference " << err
-                            << ", Ceres's entry-wise relative error " << res.maximum_relative_error);
-    BOOST_CHECK_GT(scale, 0.0);
-    BOOST_CHECK_LE(err, 1e-6 * scale);
+  BOOST_REQUIRE_EQUAL(res.jacobians.size(), params.size());
+  for (size_t b = 0; b < params.size(); ++b) {
+    const Mat J = res.jacobians[b], Jn = res.numeric_jacobians[b];
+    for (Eigen::Index c = 0; c < J.cols(); ++c) {
+      const double scale = J.col(c).cwiseAbs().maxCoeff(), err = (J.col(c) - Jn.col(c)).cwiseAbs().maxCoeff();
+      BOOST_TEST_MESSAGE(what << ": block " << b << " column " << c << " largest entry " << scale
+                              << ", largest difference " << err << ", Ceres's entry-wise relative error "
+                              << res.maximum_relative_error);
+      BOOST_CHECK_GT(scale, 0.0);
+      BOOST_CHECK_LE(err, 1e-6 * scale);
+    }
   }
 }
 
@@ -254,13 +259,71 @@ BOOST_AUTO_TEST_CASE(gradient_checker_on_the_residuals) {
   OutputErrorOptions o = closed_loop(d);
   o.solver.rtol = 1e-11;
   o.solver.atol = 1e-13;
-  check_output_jacobian(OutputResidual(arm(), d.measured, o), theta.data(), 1e-3, "closed loop");
-  // open loop, segmented, from the filtered states: the path a user's log takes
+  check_output_jacobian(OutputResidual(arm(), d.measured, o), {theta.data()}, 1e-3, "closed loop");
+  // multiple shooting, open loop (the path a user's log takes): one 0.2 s segment, blocks theta
+  // and the segment's initial state (a perturbed true state)
   OutputErrorOptions open;
   open.solver = o.solver;
-  open.segment_seconds = 0.1;
-  check_output_jacobian(OutputResidual(arm(), d.measured, open), theta.data(), 5e-2, "open loop, segments");
+  open.segment_seconds = 0.2;
+  Vec x0(4);
+  x0 << d.truth.q.row(50).transpose(), d.truth.dq.row(50).transpose();
+  x0 += Vec::Constant(4, 1e-3);
+  check_output_jacobian(SegmentResidual(arm(), d.measured, open, 50, 100), {theta.data(), x0.data()}, 2e-3,
+                        "open-loop segment");
 }
+
+// Standard errors that mean what they say: over 16 noise seeds (3 s records), the RMS of
+// error / standard error. For 48 values from N(0, 1) it has a spread of 0.1; output error (white
+// position noise, Ceres's covariance) measured 1.08, least squares with the Newey-West
+// covariance 1.07 (Ceres's white figure: 2.96). Bands: [0.7, 1.4] for output error, [0.6, 1.6] for
+// least squares, whose errors also carry the noise in q'' (errors in the variables); and the white
+// figure must be above 1.6 (the reason for the correction).
+BOOST_AUTO_TEST_CASE(standard_errors_are_calibrated) {
+  double zl = 0, zw = 0, zo = 0;
+  int count = 0;
+  for (std::uint64_t seed = 1; seed <= 16; ++seed) {
+    SyntheticSpec ss = synthetic(1e-4, 1e-2, 3.0);
+    ss.seed = seed;
+    const SyntheticData d = simulate_excitation(arm(), arm().theta(), design().excitation, ss);
+    LeastSquaresOptions lo;
+    lo.filter.cutoff_hz = 5.0;
+    const Estimate ls = least_squares(arm(), d.measured, lo, Vec::Zero(3));
+    const Estimate oe = output_error(arm(), d.measured, closed_loop(d), ls.theta);
+    for (int i = 0; i < 3; ++i, ++count) {
+      const double el = ls.theta[i] - arm().theta()[i], eo = oe.theta[i] - arm().theta()[i];
+      zl += std::pow(el / ls.std_error[i], 2);
+      zw += el * el / ls.covariance_white(i, i);
+      zo += std::pow(eo / oe.std_error[i], 2);
+    }
+  }
+  zl = std::sqrt(zl / count), zw = std::sqrt(zw / count), zo = std::sqrt(zo / count);
+  BOOST_TEST_MESSAGE("RMS error / standard error: least squares " << zl << " (white " << zw << "), output error " << zo);
+  BOOST_CHECK(zo > 0.7 && zo < 1.4);
+  BOOST_CHECK(zl > 0.6 && zl < 1.6);
+  BOOST_CHECK_GT(zw, 1.6);
+}
+
+// A log without torque noise (q noise only): multiple-shooting output error, open loop from the
+// measured torque, each segment's start estimated with theta, lands within 4 of its standard
+// errors. (With torque noise the input itself is noisy and this no longer holds: README.)
+BOOST_AUTO_TEST_CASE(multiple_shooting_output_error_on_a_log) {
+  const SyntheticData d = simulate_excitation(arm(), arm().theta(), design().excitation, synthetic(1e-4, 0.0, 3.0));
+  OutputErrorOptions o;
+  o.segment_seconds = 0.5;
+  o.filter.cutoff_hz = 5.0;
+  const Estimate e = output_error(arm(), d.measured, o, 1.02 * arm().theta());
+  BOOST_TEST_MESSAGE("multiple shooting " << e.theta.transpose() << " +- " << e.std_error.transpose());
+  BOOST_CHECK(e.converged);
+  for (int i = 0; i < 3; ++i) {
+    BOOST_TEST_INFO("theta" << i + 1 << " = " << e.theta[i] << " +- " << e.std_error[i]);
+    BOOST_CHECK_LE(std::abs(e.theta[i] - arm().theta()[i]), 4.0 * e.std_error[i]);
+  }
+  const auto segs = segments_of(d.measured, 0.5);
+  BOOST_CHECK_EQUAL(e.segment_states.cols(), static_cast<Eigen::Index>(segs.size()));
+  BOOST_CHECK_EQUAL(segs.front().first, 0);
+  BOOST_CHECK_EQUAL(segs.back().first + segs.back().second, d.measured.samples());
+}
+
 
 // thetahat_{-1}: an explicit zero is the paper's start, bit for bit; the identified theta changes
 // iteration 0 and the learned average starts there.
@@ -348,12 +411,31 @@ BOOST_AUTO_TEST_CASE(program_refuses_bad_input) {
   {
     std::ofstream f(flat);
     f << "t,q1,q2,tau1,tau2\n";
-    for (int i = 0; i < 400; ++i) f << i * 0.01 << ",0.1,0.2,9,3\n";
+    for (int i = 0; i < 800; ++i) f << i * 0.01 << ",0.1,0.2,9,3\n";
   }
   c = run("identify --data " + flat.string() + " --no-compare --no-plots --out " + scratch("flat_out").string());
   BOOST_CHECK_EQUAL(c.code, 2);
   BOOST_TEST_INFO(c.out);
   BOOST_CHECK(c.out.find("does not excite") != std::string::npos);
+  // a log too short for its filter's ends: refused with the count it needs
+  const fs::path short_log = scratch("short").string() + ".csv";
+  {
+    std::ofstream f(short_log);
+    f << "t,q1,q2,tau1,tau2\n";
+    for (int i = 0; i < 300; ++i) f << i * 0.002 << "," << std::sin(i * 0.01) << "," << std::cos(i * 0.013) << ",9,3\n";
+  }
+  c = run("identify --data " + short_log.string() + " --no-compare --no-plots --out " + scratch("short_out").string());
+  BOOST_CHECK_EQUAL(c.code, 2);
+  BOOST_TEST_INFO(c.out);
+  BOOST_CHECK(c.out.find("needs") != std::string::npos && c.out.find("--cutoff") != std::string::npos);
+  // an ilc verify folder (report.json, no estimates.csv) is not an identification: kept
+  const fs::path verify_dir = scratch("verify_like");
+  fs::create_directories(verify_dir);
+  std::ofstream(verify_dir / "report.json") << "{}\n";
+  std::ofstream(verify_dir / "report.html") << "<html></html>\n";
+  c = run("identify --no-compare --no-plots --out " + verify_dir.string());
+  BOOST_CHECK_EQUAL(c.code, 2);
+  BOOST_CHECK(fs::exists(verify_dir / "report.html"));
   // a folder that is not an earlier identification is never replaced
   const fs::path mine = scratch("mine");
   fs::create_directories(mine);
@@ -391,7 +473,9 @@ BOOST_AUTO_TEST_CASE(program_end_to_end_on_a_short_scenario) {
   BOOST_REQUIRE_EQUAL(r["estimates"].size(), 2u);
   for (const auto& e : r["estimates"]) {
     BOOST_CHECK(e["converged"].get<bool>());
-    for (double rel : e["relative_error"].get<std::vector<double>>()) BOOST_CHECK_SMALL(rel, 1e-2);
+    // a wiring check, not an accuracy one: 2e-3 is 3 times the worst error measured at the defaults
+    // (output error's 5.7e-4 at Kp = 400; this scenario's Kp = 300 gives the same order)
+    for (double rel : e["relative_error"].get<std::vector<double>>()) BOOST_CHECK_SMALL(rel, 2e-3);
   }
   BOOST_REQUIRE_EQUAL(r["comparison"]["draws"].size(), 2u);
   BOOST_CHECK_EQUAL(r["comparison"]["draws"][0]["J_cold"].size(), 3u);
@@ -404,5 +488,9 @@ BOOST_AUTO_TEST_CASE(program_end_to_end_on_a_short_scenario) {
           from_log.string());
   BOOST_TEST_INFO(c.out);
   BOOST_CHECK_EQUAL(c.code, 0);
-  BOOST_CHECK(fs::exists(from_log / "report.json"));
+  BOOST_REQUIRE(fs::exists(from_log / "report.json"));
+  std::ifstream lin(from_log / "report.json");
+  const nlohmann::json lr = nlohmann::json::parse(lin);
+  for (double v : lr["estimates"][0]["validation_torque_rmse"].get<std::vector<double>>())
+    BOOST_CHECK(std::isfinite(v) && v > 0.0);
 }

@@ -143,6 +143,40 @@ BOOST_AUTO_TEST_CASE(plant_sensitivity_of_a_known_solution) {
   }
 }
 
+// One plant with sensitivities used for plain runs before and after a sensitivity run: each call
+// gives bit for bit what a fresh plant gives (CVODES re-initialised; the sensitivities off for
+// plain runs).
+BOOST_AUTO_TEST_CASE(sensitivity_plant_reused_for_plain_runs) {
+  SolverOptions o;
+  o.rtol = 1e-10;
+  o.atol = 1e-12;
+  const auto plain = [&](CvodesPlant& plant, double p) {
+    Decay sys(p);
+    const double x0 = p;
+    double xT = 0;
+    plant.integrate(sys, &x0, grid(2.0, 20), [&](int i, double, const double* x, const double*) {
+      if (i == 20) xT = x[0];
+    });
+    return xT;
+  };
+  const auto with_sens = [&](CvodesPlant& plant, double p) {
+    Decay sys(p);
+    const double x0 = p;
+    double ST = 0;
+    plant.integrate_sens(sys, &x0, grid(2.0, 20), {p}, [&](int i, double, const double*, const double* S) {
+      if (i == 20) ST = S[0];
+    });
+    return ST;
+  };
+  CvodesPlant shared(1, 0, o, 1);
+  CvodesPlant fresh_plain(1, 0, o), fresh_sens(1, 0, o, 1);
+  const double a = plain(shared, 0.5), b = with_sens(shared, 2.0), c = plain(shared, 0.5), d = with_sens(shared, 2.0);
+  BOOST_TEST(a == plain(fresh_plain, 0.5));
+  BOOST_TEST(c == a);
+  BOOST_TEST(b == with_sens(fresh_sens, 2.0));
+  BOOST_TEST(d == b);
+}
+
 // With the true theta the identification plant's acceleration is M^-1 (tau - C q' - G) from the
 // model's own M, C, G: a path that does not go through the regressor. Rounding only: 1e-12.
 BOOST_AUTO_TEST_CASE(arm_ode_acceleration_is_the_forward_dynamics) {

@@ -48,6 +48,13 @@ ArmOde::ArmOde(const Manipulator& arm, Vec theta, Vec kp, Vec kd, Reference ref,
   llt_ = Eigen::LLT<Mat>(n_);
 }
 
+void ArmOde::sens_init(double* S0) const {
+  const int nx = 2 * n_, ns = sens_dim();
+  std::fill(S0, S0 + nx * ns, 0.0);
+  if (sens_ == Sensitivities::kThetaAndInitialState)
+    for (int j = 0; j < nx; ++j) S0[(m_ + j) * nx + j] = 1.0;  // dx0/dx0 = I
+}
+
 Vec ArmOde::params() const {
   Vec p(m_ + 2 * n_);
   p << theta_, kp_, kd_;
@@ -135,8 +142,8 @@ int ArmOde::sens_rhs(double t, const double* x, const double* xdot, const double
     r_ -= kp_.cwiseProduct(sq) + kd_.cwiseProduct(sv);
     if (k < m_) {
       r_ -= W_.col(k);
-    } else if (!ref_) {
-      // open loop: tau does not depend on the gains
+    } else if (!ref_ || sens_ == Sensitivities::kThetaAndInitialState) {
+      // the gains without feedback, or the initial state: no explicit dependence of f
     } else if (k < m_ + n_) {
       const int i = k - m_;
       r_[i] += qd_[i] - x[i];

@@ -176,6 +176,8 @@ CvodesPlant::CvodesPlant(int state_dim, int quad_dim, const SolverOptions& optio
     // and the sensitivity systems reuse its Jacobian.
     d.check(CVodeSensInit(mem, d.ns, CV_STAGGERED, &Impl::sens, d.yS.get()), "CVodeSensInit");
     d.check(CVodeSetSensErrCon(mem, SUNTRUE), "CVodeSetSensErrCon");
+    d.check(CVodeSensEEtolerances(mem), "CVodeSensEEtolerances");
+    d.check(CVodeSensToggleOff(mem), "CVodeSensToggleOff");  // integrate_sens switches them on
   }
 }
 
@@ -199,6 +201,7 @@ void CvodesPlant::integrate(OdeSystem& sys, const double* x0, const std::vector<
   d.pending = nullptr;
   d.check(CVodeReInit(mem, t0, d.y.get()), "CVodeReInit", t0);
   if (d.nq > 0) d.check(CVodeQuadReInit(mem, d.yq.get()), "CVodeQuadReInit");
+  if (d.ns > 0) d.check(CVodeSensToggleOff(mem), "CVodeSensToggleOff", t0);  // a plain run on a sensitivity plant
   d.check(CVodeSetStopTime(mem, tend), "CVodeSetStopTime");
 
   const double* x = N_VGetArrayPointer(d.ytmp.get());

@@ -6,6 +6,8 @@
 #pragma once
 
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "ilc/identify/measurement.hpp"
 #include "ilc/identify/synthetic.hpp"
@@ -18,8 +20,15 @@ struct Estimate {
   std::string method;        // "least-squares" | "output-error"
   Vec theta;                 // m
   Vec std_error;             // m, sqrt of the covariance's diagonal
-  Mat covariance;            // m x m, Ceres's (J^T J)^-1 scaled by the residual variance; NaN
-                             // when the Jacobian cannot be evaluated or is rank deficient
+  // m x m. Output error: Ceres's (J^T J)^-1 scaled by the residual variance (white position
+  // noise: the right one). Least squares: the same bread with a Newey-West (Bartlett) meat over
+  // 4 / cutoff seconds of lags, since the filtered residuals are correlated (Ceres's white-residual
+  // figure, `covariance_white`, was measured 2 to 3 times too small); with a robust loss, Ceres's
+  // white figure. NaN when the Jacobian cannot be evaluated or is rank deficient.
+  Mat covariance;
+  Mat covariance_white;      // Ceres's covariance scaled by the residual variance, for both methods
+  Mat segment_states;        // multiple-shooting output error: the fitted x0 of each segment (2n x S)
+  int hac_lags = 0;          // least squares: the Newey-West lags (0: the white covariance is used)
   double jacobian_condition = 0.0;  // of the residuals' Jacobian at theta (NaN: not evaluable)
   double residual_rms = 0.0; // of the fitted residuals (N m or rad)
   int residuals = 0;
@@ -58,9 +67,11 @@ struct OutputErrorOptions {
   PdLaw pd;
   ArmOde::Reference reference;
   Vec x0;                 // initial state [q, q']; empty: from the filtered record's first sample
-  // > 0: the record is cut into segments of this length, each simulated from the filtered
-  // state at its start (for open loop: the open-loop arm is unstable, and one simulation of a
-  // whole log was measured to drift into a wrong minimum). 0: one simulation from x0.
+  // > 0: multiple shooting: the record is cut into segments of this length, each simulated from
+  // its own initial state, estimated with theta (starting from the filtered record). For open
+  // loop: the open-loop arm is unstable, and one simulation of a whole log was measured to drift
+  // into a wrong minimum; fixing the starts at the filtered states biased theta by up to 25
+  // standard errors. 0: one simulation from x0.
   double segment_seconds = 0.0;
   FilterOptions filter;   // for that x0 only
   SolverOptions solver;   // of each simulation
@@ -75,10 +86,20 @@ struct OutputErrorOptions {
 Estimate output_error(const Manipulator& arm, const Measurement& m, const OutputErrorOptions& o,
                       const Vec& theta0);
 
-// The simulated q (samples x n) of the output-error model at theta, and with sensitivities the
-// Jacobian d vec(q) / d theta stacked sample by sample, joint by joint ((samples n) x m).
+// The segments of a record (first sample, sample count) for segment_seconds; one segment when 0.
+// Neighbouring segments share no sample; a last segment shorter than 2 samples joins the previous.
+std::vector<std::pair<int, int>> segments_of(const Measurement& m, double segment_seconds);
+
+// One simulation of the output-error model over samples [first, first + count) from x0, with
+// theta: q (count x n), and when asked the Jacobians of vec(q) (sample by sample, joint by joint)
+// with respect to theta ((count n) x m) and to x0 ((count n) x 2n), from the sensitivities.
+Mat simulate_segment(const Manipulator& arm, const Measurement& m, const OutputErrorOptions& o,
+                     const Vec& theta, const Vec& x0, int first, int count, Mat* d_theta, Mat* d_x0);
+
+// The whole record's simulated q (samples x n) at theta: from o.x0 (or the filtered first
+// state), or segment by segment from `segment_states` (2n x segments; empty: the filtered states).
 Mat simulate_output(const Manipulator& arm, const Measurement& m, const OutputErrorOptions& o,
-                    const Vec& theta, Mat* jacobian);
+                    const Vec& theta, const Mat& segment_states = Mat());
 
 // Torque prediction error W theta - filtered tau on a record (samples with the trimmed ends dropped),
 // per joint RMS.

@@ -20,7 +20,7 @@ struct IdentifyOptions {
   std::string method = "both";   // least-squares | output-error | both
   // Synthetic noise (standard deviations, rad and N m); unset: the scenario's identification section.
   std::optional<double> q_noise, tau_noise;
-  std::uint64_t seed = 1;        // excitation design (seed), noise (seed), validation (seed + 1)
+  std::uint64_t seed = 1;        // excitation design and noise; validation: validation_seed(seed)
   // Filter cutoff; unset: the scenario's identification.cutoff_hz, whose 0 means 10 x the
   // excitation's top harmonic for synthetic data (keeps the excitation, drops most noise) and
   // 20 Hz for a log.
@@ -40,9 +40,14 @@ struct IdentifyResult {
   std::vector<Vec> validation_rmse_truth;  // synthetic only: against the noiseless torque
   std::optional<Vec> truth;                // synthetic data: the scenario arm's theta
   std::optional<ExcitationDesign> excitation;
-  double seconds_without_sensitivities = 0.0, seconds_with_sensitivities = 0.0;  // one run each
+  double seconds_without_sensitivities = 0.0, seconds_with_sensitivities = 0.0;  // medians of 5
+  int sensitivity_parameters = 0;
   std::optional<WarmStartRatios> comparison;  // medians over the sequences of draws
 };
+
+// The seed of the validation record (excitation and noise) for a run with `seed`: a splitmix64
+// hash, so that it is no other run's fitted record.
+std::uint64_t validation_seed(std::uint64_t seed);
 
 // Runs everything and writes the outputs into out (created or replacing an earlier
 // identification folder, atomically). InputError for bad options or data.

@@ -4,6 +4,8 @@
 
 #include <ceres/cost_function.h>
 
+#include <exception>
+
 #include "ilc/identify/estimate.hpp"
 
 namespace ilc::identify {
@@ -28,11 +30,33 @@ class OutputResidual final : public ceres::CostFunction {
  public:
   OutputResidual(const Manipulator& arm, const Measurement& m, const OutputErrorOptions& o);
   bool Evaluate(double const* const* p, double* r, double** J) const override;
+  // An exception other than SolverError met during an evaluation (null: none).
+  const std::exception_ptr& error() const { return error_; }
 
  private:
   const Manipulator& arm_;
   const Measurement& m_;
   const OutputErrorOptions& o_;
+  Vec x0_;  // o.x0, or the filtered record's first state
+  mutable std::exception_ptr error_;
+};
+
+// Multiple shooting: one segment [first, first + count) simulated from its own initial state,
+// residuals q_sim - q_meas; two parameter blocks, theta (m) and the segment's x0 (2n), whose
+// Jacobians come from the sensitivities (dx/dx0 with S(t_first) = I).
+class SegmentResidual final : public ceres::CostFunction {
+ public:
+  SegmentResidual(const Manipulator& arm, const Measurement& m, const OutputErrorOptions& o, int first,
+                  int count);
+  bool Evaluate(double const* const* p, double* r, double** J) const override;
+  const std::exception_ptr& error() const { return error_; }
+
+ private:
+  const Manipulator& arm_;
+  const Measurement& m_;
+  const OutputErrorOptions& o_;
+  int first_, count_;
+  mutable std::exception_ptr error_;
 };
 
 }  // namespace ilc::identify

@@ -24,8 +24,9 @@ struct SampledSignal {
 class ArmOde final : public OdeSystem {
  public:
   using Reference = std::function<void(double t, double* qd, double* dqd)>;
-  // Which parameters get sensitivities: none, theta only (p = theta), or all of p.
-  enum class Sensitivities { kNone, kTheta, kAll };
+  // Which parameters get sensitivities: none, theta only, all of p = [theta, kp, kd], or theta
+  // and the initial state x0 (multiple shooting: S = dx/d[theta, x0], S(t0) = [0 | I]).
+  enum class Sensitivities { kNone, kTheta, kAll, kThetaAndInitialState };
 
   // ref may be empty when kp = kd = 0 (open loop).
   ArmOde(const Manipulator& arm, Vec theta, Vec kp, Vec kd, Reference ref, SampledSignal ff,
@@ -35,6 +36,7 @@ class ArmOde final : public OdeSystem {
   int sens_dim() const override {
     return sens_ == Sensitivities::kNone ? 0 : sens_ == Sensitivities::kTheta ? m_ : m_ + 2 * n_;
   }
+  void sens_init(double* S0) const override;
   int rhs(double t, const double* x, double* xdot) override;
   int sens_rhs(double t, const double* x, const double* xdot, const double* const* S,
                double* const* Sdot) override;
