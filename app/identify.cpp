@@ -77,6 +77,28 @@ int identify(const IdentifyCliOptions& o) {
                 "  J_0 x %.3g, J_last x %.3g, mean J over the second half x %.3g, final max|q~| x %.3g\n",
                 r.estimates.back().method.c_str(), o.ilc_draws, c.J_first, c.J_last, c.J_mean_second_half,
                 c.max_q_err_last);
+    const auto& d = r.comparison_runs->draws.front();
+    const auto& rc = d.cold.records.back();
+    const auto& rw = d.warm.records.back();
+    std::printf("  final iteration k = %d, seed %llu:   %-28s %-28s\n", rc.k, static_cast<unsigned long long>(d.seed),
+                "from 0", "warm-started");
+    const auto row = [](const char* name, const Vec& a, const Vec& b) {
+      std::string x, y;
+      char buf[32];
+      for (Eigen::Index j = 0; j < a.size(); ++j) {
+        std::snprintf(buf, sizeof buf, "%s%.3e", j ? " " : "", a[j]);
+        x += buf;
+        std::snprintf(buf, sizeof buf, "%s%.3e", j ? " " : "", b[j]);
+        y += buf;
+      }
+      std::printf("  %-36s %-28s %-28s\n", name, x.c_str(), y.c_str());
+    };
+    row("max|q~_j| on [t_h, T], rad", rc.max_abs_q_err, rw.max_abs_q_err);
+    row("max|dq~_j| on [t_h, T], rad/s", rc.max_abs_dq_err, rw.max_abs_dq_err);
+    Vec Jc(1), Jw(1);
+    Jc << rc.J;
+    Jw << rw.J;
+    row("J", Jc, Jw);
   }
   std::printf("report in %s\n", std::filesystem::absolute(std::filesystem::path(out) / "report.json").string().c_str());
   return converged ? 0 : 1;

@@ -138,8 +138,8 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingFile);
   d->add_option("--data", idf.data,
                 "A log to identify from instead of synthetic data: CSV with header t,q1..qn,tau1..taun[,dq1..dqn],\n"
-                "uniform time steps; the last quarter is kept for validation. Output error then applies the\n"
-                "measured torque open loop (short logs only: the open-loop arm is unstable)")
+                "uniform time steps; the last quarter is kept for validation. Output error then drives the arm\n"
+                "open loop with the measured torque, by multiple shooting (identification.segment_seconds)")
       ->check(CLI::ExistingFile);
   d->add_option("--noise", idf.noise,
                 "Synthetic data: standard deviation of the position noise, rad (default: identification.q_noise, 1e-4)")

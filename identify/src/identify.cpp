@@ -181,6 +181,9 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
   }
   filter.order = s.identification.filter_order;
   oe.filter = filter;
+  if (o.cutoff_hz && !(*o.cutoff_hz < 0.5 / sample_step(fit)))
+    throw InputError("--cutoff " + num(*o.cutoff_hz) + ": must be below the record's Nyquist frequency, " +
+                     num(0.5 / sample_step(fit)) + " Hz (sample step " + num(sample_step(fit)) + " s)");
   // Least squares and the validation RMSE drop trimmed_samples at each end of their records.
   for (const auto& [what, rec] : {std::pair{"fitted", &fit}, {"validation", &val}}) {
     const int trim = trimmed_samples(filter, sample_step(*rec)), need = 2 * trim + kMinSamples;
@@ -246,6 +249,7 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
       if (e.converged) from = &e;
     cmp = compare_warm_start(s, from->theta, from->method, o.ilc_draws, ro);
     res.comparison = cmp->median;
+    res.comparison_runs = cmp;
   }
 
   // Outputs, staged.
