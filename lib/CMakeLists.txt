@@ -10,6 +10,8 @@ add_library(ilc_lib
   src/core/types.cpp
   src/model/manipulator.cpp
   src/model/planar_2link.cpp
+  src/model/serial_chain.cpp
+  src/model/urdf_chain.cpp
   src/trajectory/reference.cpp
   src/trajectory/desired_error.cpp
   src/trajectory/rectified_reference.cpp
@@ -36,9 +38,10 @@ target_include_directories(ilc_lib PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 find_package(Threads REQUIRED)
+find_package(urdfdom REQUIRED)  # no version file: give no version
 target_link_libraries(ilc_lib
   PUBLIC Eigen3::Eigen
-  PRIVATE SUNDIALS::cvodes yaml-cpp Threads::Threads
+  PRIVATE SUNDIALS::cvodes yaml-cpp Threads::Threads urdfdom::urdfdom_model
           $<BUILD_INTERFACE:nlohmann_json::nlohmann_json>)  # header-only: not in the export
 
 # A consumable package: find_package(ilc) then target_link_libraries(app PRIVATE ilc::ilc).

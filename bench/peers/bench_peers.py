@@ -63,7 +63,9 @@ def scenario_with(text, solver_lines):
 
 
 def toolkit(ilc, yaml_path, out):
-    mem = run([ilc, "simulate", yaml_path, "--no-plots", "--out", out])
+    # One thread: the schemes one after the other, as the peers run them (the sum of the two
+    # schemes' wall times is the figure compared).
+    mem = run([ilc, "simulate", yaml_path, "--no-plots", "--threads", "1", "--out", out])
     with open(os.path.join(out, "summary.json")) as f:
         s = json.load(f)
     res = {"wall": sum(s["schemes"][k]["wall_seconds"] for k in SCHEMES), "mem": mem, "final": {}, "rhs": 0}

@@ -104,7 +104,8 @@ Estimate solve(ceres::Problem& problem, Vec& theta, int residuals, int max_itera
   so.logging_type = ceres::SILENT;
   so.num_threads = 1;
   // Output error's cost is mostly measurement noise, so Ceres's default relative cost change
-  // (1e-6) stops it early: measured 7 standard errors from its optimum. Stop on the step instead.
+  // (1e-6) stops it early: measured after 2 iterations, theta2 4.8 standard errors from the
+  // optimum the step criterion reaches. Stop on the step instead.
   so.function_tolerance = 1e-14;
   so.parameter_tolerance = 1e-10;
   ceres::Solver::Summary summary;

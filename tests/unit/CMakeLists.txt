@@ -12,7 +12,8 @@ set(ILC_UNIT_TESTS
   test_draws
   test_learned_signals
   test_closed_loop_cache
-  test_sensitivity)
+  test_sensitivity
+  test_serial_chain)
 
 foreach(name IN LISTS ILC_UNIT_TESTS)
   add_executable(unit_${name} ${name}.cpp)
@@ -25,3 +26,13 @@ foreach(name IN LISTS ILC_UNIT_TESTS)
   add_test(NAME unit.${name} COMMAND unit_${name} --log_level=message)
   set_tests_properties(unit.${name} PROPERTIES LABELS unit TIMEOUT 300)
 endforeach()
+
+# The URDF arms of examples/urdf, and Orocos KDL (liborocos-kdl-dev, libkdl-parser-dev) as the
+# independent check of SerialChain. kdl_parser's CMake package pulls in ROS (catkin, ament,
+# pluginlib) and fails outside a ROS workspace, so the two libraries are found directly.
+find_library(ILC_OROCOS_KDL_LIBRARY orocos-kdl REQUIRED)
+find_library(ILC_KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+target_link_libraries(unit_test_serial_chain PRIVATE
+  ${ILC_KDL_PARSER_LIBRARY} ${ILC_OROCOS_KDL_LIBRARY})
+target_compile_definitions(unit_test_serial_chain PRIVATE
+  ILC_URDF_DIR="${PROJECT_SOURCE_DIR}/examples/urdf")

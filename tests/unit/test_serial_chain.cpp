@@ -1,0 +1,363 @@
+// SerialChain and the URDF loader: the 2-link URDF against the hand-written Planar2Link,
+// Property 1 and Property 2 at random states, mass_dot against a central difference, M, G and
+// C q' against Orocos KDL built from the same URDF, and every refused URDF naming its element.
+#define BOOST_TEST_MODULE test_serial_chain
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <random>
+#include <string>
+
+#include <kdl/chaindynparam.hpp>
+#include <kdl/tree.hpp>
+#include <kdl_parser/kdl_parser.hpp>
+
+#include "ilc/core/types.hpp"
+#include "ilc/model/planar_2link.hpp"
+#include "ilc/model/serial_chain.hpp"
+#include "ilc/model/urdf_chain.hpp"
+#include "test_support.hpp"
+
+using ilc::ChainSpec;
+using ilc::Mat;
+using ilc::SerialChain;
+using ilc::Vec;
+using ilc_test::uniform;
+
+namespace {
+
+constexpr int kStates = 50;  // random states per check
+
+const std::string kDir = ILC_URDF_DIR;
+
+struct Arm {
+  std::string file, base, tip;
+  Eigen::Vector3d gravity;
+};
+
+const Arm kPlanar{kDir + "/planar_2link.urdf", "base_link", "link2", {0.0, -9.8, 0.0}};
+const Arm kArm3{kDir + "/arm_3dof.urdf", "base_link", "tool", {0.0, 0.0, -9.81}};
+
+// A prismatic joint between two revolute ones, with tilted origins and axes (a string URDF).
+const char* kPrismaticUrdf = R"(<robot name="rpr">
+  <link name="b"/>
+  <joint name="j1" type="revolute"><parent link="b"/><child link="l1"/>
+    <origin xyz="0.1 0 0.2" rpy="0.2 0 0"/><axis xyz="0 0 1"/>
+    <limit lower="-3" upper="3" velocity="1" effort="10"/></joint>
+  <link name="l1"><inertial><origin xyz="0.1 0.02 0.05" rpy="0.3 0.1 0"/><mass value="1.2"/>
+    <inertia ixx="0.01" ixy="0.001" ixz="0" iyy="0.012" iyz="0.0005" izz="0.008"/></inertial></link>
+  <joint name="j2" type="prismatic"><parent link="l1"/><child link="l2"/>
+    <origin xyz="0.2 0 0.1" rpy="0 0.4 0"/><axis xyz="1 0.2 0"/>
+    <limit lower="0" upper="0.5" velocity="0.5" effort="100"/></joint>
+  <link name="l2"><inertial><origin xyz="0.05 0 -0.02"/><mass value="0.7"/>
+    <inertia ixx="0.004" ixy="0" ixz="0.0003" iyy="0.005" iyz="0" izz="0.006"/></inertial></link>
+  <joint name="j3" type="continuous"><parent link="l2"/><child link="l3"/>
+    <origin xyz="0 0.1 0.3" rpy="0 0 0.5"/><axis xyz="0 1 1"/></joint>
+  <link name="l3"><inertial><origin xyz="0.15 0.01 0" rpy="0 0 0.2"/><mass value="0.5"/>
+    <inertia ixx="0.001" ixy="0" ixz="0" iyy="0.003" iyz="0" izz="0.003"/></inertial></link>
+</robot>)";
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const std::string path = "/tmp/ilc_test_serial_chain_" + name + ".urdf";
+  std::ofstream(path) << text;
+  return path;
+}
+
+SerialChain make_chain(const Arm& arm) {
+  ChainSpec spec = ilc::load_urdf_chain(arm.file, arm.base, arm.tip);
+  spec.gravity = arm.gravity;
+  return SerialChain(spec, arm.file);
+}
+
+Vec random_vec(std::mt19937_64& gen, int n, double lo, double hi) {
+  Vec v(n);
+  for (int i = 0; i < n; ++i) v[i] = uniform(gen, lo, hi);
+  return v;
+}
+
+Vec random_q(std::mt19937_64& gen, const SerialChain& arm) {
+  Vec q = random_vec(gen, arm.dof(), -M_PI, M_PI);
+  for (int i = 0; i < arm.dof(); ++i)
+    if (arm.spec().joints[i].type == ilc::JointType::prismatic) q[i] = uniform(gen, 0.0, 0.5);
+  return q;
+}
+
+double max_abs(const Mat& A) { return A.cwiseAbs().maxCoeff(); }
+
+// Property 1 and Property 2 at random states; returns the worst residuals for the log.
+void check_properties(const SerialChain& arm, std::uint64_t seed) {
+  std::mt19937_64 gen(seed);
+  const int n = arm.dof();
+  Mat M(n, n), Md(n, n), C(n, n), W(n, arm.num_params());
+  Vec G(n);
+  const Vec theta = arm.theta();
+  double worst1 = 0.0, worst2 = 0.0;
+  for (int s = 0; s < kStates; ++s) {
+    const Vec q = random_q(gen, arm), dq = random_vec(gen, n, -2, 2);
+    const Vec v = random_vec(gen, n, -2, 2), dv = random_vec(gen, n, -5, 5);
+    const Vec x = random_vec(gen, n, -1, 1);
+    arm.mass(q, M);
+    arm.mass_dot(q, dq, Md);
+    arm.coriolis(q, dq, C);
+    arm.gravity(q, G);
+    arm.regressor(q, dq, v, dv, W);
+    // Property 1, relative to |x|^2 |M| |q'|: rounding of O(n^2) products of size 1.
+    const double r1 = std::abs(x.dot((Md - 2.0 * C) * x)) /
+                      (x.squaredNorm() * max_abs(M) * dq.norm());
+    // Property 2, relative to the size of the terms it sums.
+    const Vec y = M * dv + C * v + G;
+    const double scale = (M * dv).norm() + (C * v).norm() + G.norm();
+    const double r2 = (W * theta - y).norm() / scale;
+    worst1 = std::max(worst1, r1);
+    worst2 = std::max(worst2, r2);
+    // 1e-10: both are identities in exact arithmetic; rounding gives about 1e-15.
+    BOOST_CHECK_MESSAGE(r1 <= 1e-10, arm.name() << " state " << s << ": Property 1 residual "
+                                                << r1);
+    BOOST_CHECK_MESSAGE(r2 <= 1e-10, arm.name() << " state " << s << ": Property 2 residual "
+                                                << r2);
+    BOOST_CHECK_MESSAGE(max_abs(M - M.transpose()) <= 1e-15 * max_abs(M),
+                        arm.name() << " state " << s << ": M is not symmetric");
+  }
+  BOOST_TEST_MESSAGE(arm.name() << ": worst Property 1 residual " << worst1
+                                << ", worst Property 2 residual " << worst2);
+}
+
+// M, G and C q' against KDL::ChainDynParam on the chain kdl_parser builds from the same URDF.
+void check_against_kdl(const SerialChain& arm, const KDL::Tree& tree, const std::string& base,
+                       const std::string& tip, std::uint64_t seed) {
+  KDL::Chain chain;
+  BOOST_REQUIRE(tree.getChain(base, tip, chain));
+  const int n = arm.dof();
+  BOOST_REQUIRE_EQUAL(static_cast<int>(chain.getNrOfJoints()), n);
+  const Eigen::Vector3d g = arm.spec().gravity;
+  KDL::ChainDynParam dyn(chain, KDL::Vector(g[0], g[1], g[2]));
+  std::mt19937_64 gen(seed);
+  Mat M(n, n), C(n, n);
+  Vec G(n);
+  KDL::JntArray kq(n), kdq(n), kG(n), kC(n);
+  KDL::JntSpaceInertiaMatrix kM(n);
+  double worstM = 0.0, worstG = 0.0, worstC = 0.0;
+  for (int s = 0; s < kStates; ++s) {
+    const Vec q = random_q(gen, arm), dq = random_vec(gen, n, -2, 2);
+    kq.data = q;
+    kdq.data = dq;
+    BOOST_REQUIRE_EQUAL(dyn.JntToMass(kq, kM), 0);
+    BOOST_REQUIRE_EQUAL(dyn.JntToGravity(kq, kG), 0);
+    BOOST_REQUIRE_EQUAL(dyn.JntToCoriolis(kq, kdq, kC), 0);
+    arm.mass(q, M);
+    arm.gravity(q, G);
+    arm.coriolis(q, dq, C);
+    const double eM = max_abs(M - kM.data) / max_abs(kM.data);
+    const double eG = (G - kG.data).cwiseAbs().maxCoeff() / kG.data.cwiseAbs().maxCoeff();
+    const Vec Cdq = C * dq;
+    const double eC = (Cdq - kC.data).cwiseAbs().maxCoeff() /
+                      std::max(kC.data.cwiseAbs().maxCoeff(), max_abs(M) * dq.squaredNorm() * 1e-3);
+    worstM = std::max(worstM, eM);
+    worstG = std::max(worstG, eG);
+    worstC = std::max(worstC, eC);
+    // 1e-9 relative (the issue's figure): two exact methods differ by rounding only.
+    BOOST_CHECK_MESSAGE(eM <= 1e-9, arm.name() << " state " << s << ": M vs KDL " << eM);
+    BOOST_CHECK_MESSAGE(eG <= 1e-9, arm.name() << " state " << s << ": G vs KDL " << eG);
+    BOOST_CHECK_MESSAGE(eC <= 1e-9, arm.name() << " state " << s << ": C q' vs KDL " << eC);
+  }
+  BOOST_TEST_MESSAGE(arm.name() << " vs KDL: worst relative M " << worstM << ", G " << worstG
+                                << ", C q' " << worstC);
+}
+
+// Expects load_urdf_chain_from_string to throw InputError whose message contains `needle`.
+void check_refused(const std::string& urdf, const std::string& base, const std::string& tip,
+                   const std::string& needle) {
+  bool thrown = false;
+  try {
+    ilc::load_urdf_chain_from_string(urdf, base, tip, "test");
+  } catch (const ilc::InputError& e) {
+    thrown = true;
+    const std::string msg = e.what();
+    BOOST_CHECK_MESSAGE(msg.find(needle) != std::string::npos,
+                        "message '" << msg << "' does not name '" << needle << "'");
+  }
+  BOOST_CHECK_MESSAGE(thrown, "no InputError for the case naming '" << needle << "'");
+}
+
+// A 1-joint robot whose child link has the given <inertial> body and joint type.
+std::string one_joint(const std::string& type, const std::string& inertial) {
+  return R"(<robot name="r"><link name="b"/>
+    <joint name="j" type=")" + type + R"("><parent link="b"/><child link="c"/>
+    <axis xyz="0 0 1"/><limit lower="-1" upper="1" velocity="1" effort="1"/></joint>
+    <link name="c">)" + inertial + "</link></robot>";
+}
+
+std::string inertial(const std::string& mass, const std::string& moments) {
+  return R"(<inertial><mass value=")" + mass + R"("/><inertia )" + moments + "/></inertial>";
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(planar_urdf_equals_planar_2link) {
+  const SerialChain arm = make_chain(kPlanar);
+  const ilc::Planar2Link ref(ilc::Planar2LinkParams{});
+  BOOST_REQUIRE_EQUAL(arm.dof(), 2);
+  BOOST_REQUIRE_EQUAL(arm.num_params(), 20);
+  std::mt19937_64 gen(20261214);
+  Mat M(2, 2), Mr(2, 2), C(2, 2), Cr(2, 2), W(2, 20), Wr(2, 3);
+  Vec G(2), Gr(2);
+  const Vec theta = arm.theta(), theta_r = ref.theta();
+  for (int s = 0; s < kStates; ++s) {
+    const Vec q = random_vec(gen, 2, -M_PI, M_PI), dq = random_vec(gen, 2, -2, 2);
+    const Vec v = random_vec(gen, 2, -2, 2), dv = random_vec(gen, 2, -5, 5);
+    arm.mass(q, M);
+    ref.mass(q, Mr);
+    arm.coriolis(q, dq, C);
+    ref.coriolis(q, dq, Cr);
+    arm.gravity(q, G);
+    ref.gravity(q, Gr);
+    arm.regressor(q, dq, v, dv, W);
+    ref.regressor(q, dq, v, dv, Wr);
+    const Vec y = W * theta, yr = Wr * theta_r;
+    // 1e-12 mixed: the same formulas by another route, rounding only (entries up to about 10).
+    for (int i = 0; i < 2; ++i) {
+      ILC_CHECK_MIXED("state " << s << " G(" << i << ")", G[i], Gr[i], 1e-12);
+      ILC_CHECK_MIXED("state " << s << " W theta(" << i << ")", y[i], yr[i], 1e-12);
+      for (int j = 0; j < 2; ++j) {
+        ILC_CHECK_MIXED("state " << s << " M(" << i << "," << j << ")", M(i, j), Mr(i, j), 1e-12);
+        ILC_CHECK_MIXED("state " << s << " C(" << i << "," << j << ")", C(i, j), Cr(i, j), 1e-12);
+      }
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(standard_parameters_of_point_masses) {
+  const SerialChain arm = make_chain(kPlanar);
+  const Vec th = arm.theta();
+  // Link 2: m = 0.5 at (0.8, 0, 0): m c_x = 0.4, I_o = m diag(0, r^2, r^2) = (0, 0.32, 0.32).
+  constexpr double kTol = 1e-15;  // exact decimal arithmetic on a few operands
+  ILC_CHECK_ABS("m2", th[10], 0.5, kTol);
+  ILC_CHECK_ABS("m2 c_x", th[11], 0.4, kTol);
+  ILC_CHECK_ABS("I_xx", th[14], 0.0, kTol);
+  ILC_CHECK_ABS("I_yy", th[17], 0.32, kTol);
+  ILC_CHECK_ABS("I_zz", th[19], 0.32, kTol);
+}
+
+BOOST_AUTO_TEST_CASE(properties_hold_for_every_arm) {
+  check_properties(make_chain(kPlanar), 1);
+  check_properties(make_chain(kArm3), 2);
+  check_properties(SerialChain(ilc::load_urdf_chain_from_string(kPrismaticUrdf, "b", "l3"),
+                               "rpr"), 3);
+}
+
+BOOST_AUTO_TEST_CASE(mass_dot_is_the_derivative_of_M_along_dq) {
+  for (const Arm* a : {&kPlanar, &kArm3}) {
+    const SerialChain arm = make_chain(*a);
+    const int n = arm.dof();
+    std::mt19937_64 gen(7);
+    Mat Md(n, n), Mp(n, n), Mm(n, n);
+    const double h = 1e-5;
+    for (int s = 0; s < kStates; ++s) {
+      const Vec q = random_q(gen, arm), dq = random_vec(gen, n, -2, 2);
+      arm.mass_dot(q, dq, Md);
+      arm.mass(q + h * dq, Mp);
+      arm.mass(q - h * dq, Mm);
+      const Mat fd = (Mp - Mm) / (2.0 * h);
+      // Central difference: truncation h^2 |M'''| ~ 1e-10, rounding eps |M| / h ~ 1e-11.
+      for (int i = 0; i < n; ++i)
+        for (int j = 0; j < n; ++j)
+          ILC_CHECK_MIXED(arm.name() << " state " << s << " Mdot(" << i << "," << j << ")",
+                          Md(i, j), fd(i, j), 1e-8);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(agrees_with_orocos_kdl) {
+  for (const Arm* a : {&kPlanar, &kArm3}) {
+    KDL::Tree tree;
+    BOOST_REQUIRE(kdl_parser::treeFromFile(a->file, tree));
+    check_against_kdl(make_chain(*a), tree, a->base, a->tip, 11);
+  }
+  KDL::Tree tree;
+  BOOST_REQUIRE(kdl_parser::treeFromString(kPrismaticUrdf, tree));
+  check_against_kdl(SerialChain(ilc::load_urdf_chain_from_string(kPrismaticUrdf, "b", "l3"), "rpr"),
+                    tree, "b", "l3", 12);
+}
+
+BOOST_AUTO_TEST_CASE(loader_reads_limits_friction_and_merges_fixed_links) {
+  const ChainSpec spec = ilc::load_urdf_chain(kArm3.file, kArm3.base, kArm3.tip);
+  BOOST_REQUIRE_EQUAL(spec.dof(), 3);
+  BOOST_CHECK_EQUAL(spec.joints[0].name, "yaw");
+  BOOST_CHECK_EQUAL(spec.joints[1].upper, 1.9);
+  BOOST_CHECK_EQUAL(spec.joints[2].effort, 40.0);
+  BOOST_CHECK_EQUAL(spec.joints[1].damping, 1.2);
+  BOOST_CHECK_EQUAL(spec.joints[0].friction, 0.3);
+  BOOST_REQUIRE_EQUAL(spec.links[2].merged.size(), 1u);
+  BOOST_CHECK_EQUAL(spec.links[2].merged[0], "tool");
+  constexpr double kTol = 1e-15;  // two additions
+  ILC_CHECK_ABS("merged mass", spec.links[2].mass, 1.1 + 0.35, kTol);
+  // The mounting plate is fixed to the base: its z offset is in the yaw joint's origin.
+  ILC_CHECK_ABS("yaw origin z", spec.joints[0].origin_translation[2], 0.12, kTol);
+  const ChainSpec planar = ilc::load_urdf_chain(kPlanar.file, kPlanar.base, kPlanar.tip);
+  BOOST_CHECK(std::isnan(planar.joints[0].lower));  // continuous: no position limits
+  BOOST_CHECK_EQUAL(planar.joints[0].damping, 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(merge_bodies_uses_the_parallel_axis_theorem) {
+  // Two 1 kg point masses at x = -1 and x = +1: COM 0, I = diag(0, 2, 2).
+  ilc::LinkSpec a, b;
+  a.mass = b.mass = 1.0;
+  a.com = Eigen::Vector3d(-1, 0, 0);
+  b.com = Eigen::Vector3d(1, 0, 0);
+  const ilc::LinkSpec m = ilc::merge_bodies(a, b);
+  constexpr double kTol = 1e-15;  // exact small integers
+  ILC_CHECK_ABS("com", m.com.norm(), 0.0, kTol);
+  ILC_CHECK_ABS("Ixx", m.inertia(0, 0), 0.0, kTol);
+  ILC_CHECK_ABS("Iyy", m.inertia(1, 1), 2.0, kTol);
+  ILC_CHECK_ABS("Izz", m.inertia(2, 2), 2.0, kTol);
+}
+
+BOOST_AUTO_TEST_CASE(bad_urdfs_are_refused_naming_the_element) {
+  const std::string ok_moments = R"(ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="1")";
+  // Sanity: the template itself loads.
+  BOOST_CHECK_EQUAL(ilc::load_urdf_chain_from_string(
+                        one_joint("revolute", inertial("1", ok_moments)), "b", "c").dof(), 1);
+  check_refused("<robot name='r'><link name='b'>", "b", "c", "does not parse");
+  check_refused("this is not xml", "b", "c", "does not parse");
+  check_refused(one_joint("revolute", ""), "nope", "c", "base link 'nope'");
+  check_refused(one_joint("revolute", ""), "b", "nope", "tip link 'nope'");
+  check_refused(one_joint("revolute", ""), "c", "b", "branch");
+  check_refused(one_joint("floating", ""), "b", "c", "joint 'j' has type 'floating'");
+  check_refused(one_joint("planar", ""), "b", "c", "joint 'j' has type 'planar'");
+  check_refused(one_joint("revolute", inertial("-1", ok_moments)), "b", "c", "link 'c'");
+  check_refused(one_joint("revolute", inertial("-1", ok_moments)), "b", "c", "mass -1");
+  check_refused(one_joint("revolute",
+                          inertial("1", R"(ixx="1" ixy="0" ixz="0" iyy="-1" iyz="0" izz="1")")),
+                "b", "c", "not positive semi-definite");
+  check_refused(one_joint("revolute",
+                          inertial("1", R"(ixx="1" ixy="0" ixz="0" iyy="1" iyz="0" izz="3")")),
+                "b", "c", "triangle inequality");
+  check_refused(one_joint("fixed", inertial("1", ok_moments)), "b", "c", "no moving joint");
+  check_refused(one_joint("revolute", ""), "b", "b", "no moving joint");
+  // A point mass with zero inertia is valid.
+  BOOST_CHECK_NO_THROW(ilc::load_urdf_chain_from_string(
+      one_joint("revolute",
+                inertial("1", R"(ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0")")), "b", "c"));
+  // The same through the file loader, and a file that cannot be read.
+  const std::string path = write_temp("negative_mass",
+                                      one_joint("prismatic", inertial("-2", ok_moments)));
+  bool thrown = false;
+  try {
+    ilc::load_urdf_chain(path, "b", "c");
+  } catch (const ilc::InputError& e) {
+    thrown = std::string(e.what()).find("link 'c'") != std::string::npos &&
+             std::string(e.what()).find(path) != std::string::npos;
+  }
+  BOOST_CHECK_MESSAGE(thrown, "file loader: negative mass not refused naming link and file");
+  std::remove(path.c_str());
+  BOOST_CHECK_THROW(ilc::load_urdf_chain("/nonexistent/arm.urdf", "b", "c"), ilc::InputError);
+}
+
+BOOST_AUTO_TEST_CASE(branch_between_base_and_tip_is_refused) {
+  // Two sibling links under b: the tip l2 is not a descendant of l1.
+  const std::string urdf = R"(<robot name="r"><link name="b"/><link name="l1"/><link name="l2"/>
+    <joint name="j1" type="continuous"><parent link="b"/><child link="l1"/><axis xyz="0 0 1"/></joint>
+    <joint name="j2" type="continuous"><parent link="b"/><child link="l2"/><axis xyz="0 0 1"/></joint>
+    </robot>)";
+  check_refused(urdf, "l1", "l2", "b -> l2");
+}
