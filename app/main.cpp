@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "identify.hpp"
+#include "model.hpp"
 #include "simulate.hpp"
 #include "tune.hpp"
 #include "verify.hpp"
@@ -170,6 +171,19 @@ int main(int argc, char** argv) {
   d->add_flag("!--no-plots", idf.plots, "Do not make the PNG plots (gnuplot is then not needed)");
   d->add_option("--out", idf.out, "Output folder (default: results/<scenario name>_identify)");
 
+  ilc::app::ModelOptions mdl;
+  CLI::App* md = app.add_subcommand(
+      "model",
+      "Print, as JSON, the arm of a scenario (default: the embedded paper scenario) as the toolkit\n"
+      "reads it, at one state: joint names, M(q), C(q, q'), G(q), W(q, q', v, v'), theta, and the\n"
+      "residual of Property 2 there. Exit codes: 0 done, 2 bad input.");
+  md->add_option("scenario", mdl.scenario, "Scenario YAML file (default: the embedded paper scenario)")
+      ->check(CLI::ExistingFile);
+  md->add_option("--q", mdl.q, "Joint positions, comma-separated (rad or m)")->delimiter(',')->required();
+  md->add_option("--dq", mdl.dq, "Joint velocities (default: zero)")->delimiter(',');
+  md->add_option("--v", mdl.v, "The regressor's v (default: zero)")->delimiter(',');
+  md->add_option("--dv", mdl.dv, "The regressor's v' (default: zero)")->delimiter(',');
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -184,5 +198,6 @@ int main(int argc, char** argv) {
   if (v->parsed()) return ilc::app::verify(ver);
   if (t->parsed()) return ilc::app::tune(tun);
   if (d->parsed()) return ilc::app::identify(idf);
+  if (md->parsed()) return ilc::app::model(mdl);
   return 2;
 }

@@ -10,6 +10,8 @@
 #include <sstream>
 #include <string>
 
+#include <nlohmann/json.hpp>
+
 #include "ilc/sim/scenario_yaml.hpp"
 
 namespace fs = std::filesystem;
@@ -199,4 +201,81 @@ BOOST_AUTO_TEST_CASE(store_chooses_the_signal_files) {
   r = run("simulate --iterations 4 --store 7 --no-plots --out " + (d / "out2"));
   BOOST_TEST(r.code == 2);
   BOOST_TEST(contains(r.output, "run.store = 7: must name iterations in 0..3"), r.output);
+}
+
+// ilc model: the arm at one state as JSON. For the paper's arm, every block is the library's own
+// (the command's wiring); Property 2's residual is rounding (entries up to about 20: 1e-12).
+BOOST_AUTO_TEST_CASE(model_prints_the_arm_at_a_state) {
+  Result r = run("model --q 0.1,0.2 --dq 0.3,-0.4 --v 0.5,0.6 --dv 0.7,0.8");
+  BOOST_REQUIRE_MESSAGE(r.code == 0, r.output);
+  const nlohmann::json j = nlohmann::json::parse(r.output.substr(r.output.find('{')));
+  const ilc::Planar2Link arm(ilc::Planar2LinkParams{});
+  ilc::Vec q(2), dq(2), v(2), dv(2);
+  q << 0.1, 0.2;
+  dq << 0.3, -0.4;
+  v << 0.5, 0.6;
+  dv << 0.7, 0.8;
+  ilc::Mat M(2, 2), C(2, 2), W(2, 3);
+  ilc::Vec G(2);
+  arm.mass(q, M);
+  arm.coriolis(q, dq, C);
+  arm.gravity(q, G);
+  arm.regressor(q, dq, v, dv, W);
+  for (int i = 0; i < 2; ++i) {
+    BOOST_TEST(j["G"][i].get<double>() == G[i]);
+    for (int k = 0; k < 2; ++k) {
+      BOOST_TEST(j["M"][i][k].get<double>() == M(i, k));
+      BOOST_TEST(j["C"][i][k].get<double>() == C(i, k));
+    }
+    for (int k = 0; k < 3; ++k) BOOST_TEST(j["W"][i][k].get<double>() == W(i, k));
+  }
+  BOOST_TEST(j["joints"].size() == 2u);
+  BOOST_TEST(j["property2_residual"].get<double>() < 1e-12);
+  r = run("model --q 0.1");
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(contains(r.output, "--q: has 1 entries, the arm has 2 joints"), r.output);
+}
+
+// The paper's arm written as a URDF (examples/urdf/planar_2link.urdf, gravity along -y) is read
+// as the same arm: M, C and G at a state equal the hand-written model's to 1e-12 (two routes,
+// rounding only); its regressor has the 20 standard parameters instead of (48)'s 3, so the
+// adaptive law is a different one and a simulation runs (2 iterations) without being compared.
+BOOST_AUTO_TEST_CASE(urdf_arm_in_a_scenario) {
+  const TempDir d;
+  const std::string arm_block = "arm:\n  type: urdf\n  file: " + std::string(ILC_SOURCE_DIR) +
+                                "/examples/urdf/planar_2link.urdf\n  base_link: base_link\n  tip_link: link2\n"
+                                "  gravity: [0, -9.8, 0]\n";
+  std::string y = ilc::paper_scenario_yaml();
+  const size_t a = y.find("arm:"), b = y.find("\nreferences:");
+  BOOST_REQUIRE(a != std::string::npos && b != std::string::npos);
+  y = y.substr(0, a) + arm_block + y.substr(b);
+  const std::string scenario = d.file("urdf.yaml", y);
+  const std::string args = " --q 0.7,-1.1 --dq 0.4,0.9 --v 0.5,0.6 --dv 0.7,0.8";
+  Result ru = run("model " + scenario + args), rp = run("model" + args);
+  BOOST_REQUIRE_MESSAGE(ru.code == 0, ru.output);
+  BOOST_REQUIRE(rp.code == 0);
+  const nlohmann::json ju = nlohmann::json::parse(ru.output.substr(ru.output.find('{')));
+  const nlohmann::json jp = nlohmann::json::parse(rp.output.substr(rp.output.find('{')));
+  BOOST_TEST(ju["num_params"].get<int>() == 20);
+  BOOST_TEST((ju["joints"] == nlohmann::json({"joint1", "joint2"})));
+  BOOST_TEST(ju["property2_residual"].get<double>() < 1e-12);
+  for (int i = 0; i < 2; ++i) {
+    BOOST_TEST(std::abs(ju["G"][i].get<double>() - jp["G"][i].get<double>()) < 1e-12);
+    for (int k = 0; k < 2; ++k) {
+      BOOST_TEST(std::abs(ju["M"][i][k].get<double>() - jp["M"][i][k].get<double>()) < 1e-12);
+      BOOST_TEST(std::abs(ju["C"][i][k].get<double>() - jp["C"][i][k].get<double>()) < 1e-12);
+    }
+  }
+  Result rs = run("simulate " + scenario + " --iterations 2 --no-plots --out " + (d / "sim"));
+  BOOST_TEST(rs.code == 0, rs.output);
+  std::ifstream in(d / "sim/summary.json");
+  const nlohmann::json sum = nlohmann::json::parse(in);
+  BOOST_TEST(sum["scenario"]["arm"]["type"].get<std::string>() == "urdf");
+  // a missing URDF, or a tip that is not in it: refused before anything runs
+  std::string bad = y;
+  bad.replace(bad.find("tip_link: link2"), std::string("tip_link: link2").size(), "tip_link: link9");
+  Result rb = run("simulate " + d.file("bad.yaml", bad) + " --no-plots --out " + (d / "bad"));
+  BOOST_TEST(rb.code == 2);
+  BOOST_TEST(contains(rb.output, "arm.file"), rb.output);
+  BOOST_TEST(contains(rb.output, "link9"), rb.output);
 }

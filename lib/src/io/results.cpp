@@ -43,8 +43,10 @@ json scenario_json(const Scenario& s) {
   }
   return {
       {"name", s.name},
-      {"arm", {{"type", s.arm.type}, {"m1", a.m1}, {"m2", a.m2}, {"r1", a.r1}, {"r2", a.r2},
-               {"g", a.g}}},
+      {"arm", s.arm.type == "urdf"
+                  ? json{{"type", "urdf"}, {"file", s.arm.urdf_file}, {"base_link", s.arm.base_link},
+                         {"tip_link", s.arm.tip_link}, {"gravity", vec_json(s.arm.gravity)}}
+                  : json{{"type", s.arm.type}, {"m1", a.m1}, {"m2", a.m2}, {"r1", a.r1}, {"r2", a.r2}, {"g", a.g}}},
       {"references",
        {{"schedule", schedule[static_cast<int>(s.references.kind)]}, {"sets", sets}}},
       {"initial_state",

@@ -316,4 +316,10 @@ void SerialChain::regressor(const Vec& q, const Vec& dq, const Vec& v, const Vec
   }
 }
 
+std::vector<std::string> SerialChain::joint_names() const {
+  std::vector<std::string> v;
+  for (const JointSpec& j : spec().joints) v.push_back(j.name);
+  return v;
+}
+
 }  // namespace ilc

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "ilc/io/csv.hpp"
+#include "ilc/model/serial_chain.hpp"
 
 namespace ilc {
 namespace {
@@ -128,17 +129,25 @@ std::string to_string(TuningObjective o) {
 
 int TimeSpec::num_intervals() const { return static_cast<int>(std::llround(T / grid_step)); }
 
-int Scenario::dof() const { return arm.type == "planar_2link" ? 2 : 0; }
+int Scenario::dof() const {
+  if (arm.type == "planar_2link") return 2;
+  return arm.type == "urdf" && arm.chain ? arm.chain->dof() : 0;
+}
 
 void validate(const Scenario& s) {
-  if (s.arm.type != "planar_2link")
-    throw InputError("scenario: arm.type = " + s.arm.type + ": must be planar_2link");
-  const auto& a = s.arm.planar_2link;
-  positive("arm.m1", a.m1);
-  positive("arm.m2", a.m2);
-  positive("arm.r1", a.r1);
-  positive("arm.r2", a.r2);
-  non_negative("arm.g", a.g);
+  if (s.arm.type == "urdf") {
+    if (!s.arm.chain) throw InputError("scenario: arm.file: the URDF chain was not loaded");
+    for (int i = 0; i < 3; ++i) finite("arm.gravity[" + std::to_string(i) + "]", s.arm.gravity[i]);
+  } else if (s.arm.type == "planar_2link") {
+    const auto& a = s.arm.planar_2link;
+    positive("arm.m1", a.m1);
+    positive("arm.m2", a.m2);
+    positive("arm.r1", a.r1);
+    positive("arm.r2", a.r2);
+    non_negative("arm.g", a.g);
+  } else {
+    throw InputError("scenario: arm.type = " + s.arm.type + ": must be planar_2link or urdf");
+  }
   const int n = s.dof();
 
   const auto& R = s.references;
@@ -303,7 +312,12 @@ std::vector<std::string> broken_assumptions(const Scenario& s) {
 
 std::shared_ptr<const Manipulator> make_arm(const ArmSpec& spec) {
   if (spec.type == "planar_2link") return std::make_shared<Planar2Link>(spec.planar_2link);
-  throw InputError("scenario: arm.type = " + spec.type + ": must be planar_2link");
+  if (spec.type == "urdf" && spec.chain) {
+    ChainSpec c = *spec.chain;
+    c.gravity = spec.gravity;
+    return std::make_shared<SerialChain>(std::move(c), "urdf:" + spec.tip_link);
+  }
+  throw InputError("scenario: arm.type = " + spec.type + ": must be planar_2link or urdf (with its chain loaded)");
 }
 
 std::vector<int> stored_iterations(const Scenario& s) {

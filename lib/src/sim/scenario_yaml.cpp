@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
@@ -264,14 +265,35 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     if (top.has("name")) s.name = top.at("name").str();
 
     const Field arm = top.at("arm");
-    arm.map_with({"type", "m1", "m2", "r1", "r2", "g"});
-    s.arm.type = arm.at("type").choice({"planar_2link"});
-    auto& p = s.arm.planar_2link;
-    p.m1 = arm.at("m1").num();
-    p.m2 = arm.at("m2").num();
-    p.r1 = arm.at("r1").num();
-    p.r2 = arm.at("r2").num();
-    p.g = arm.at("g").num();
+    s.arm.type = arm.at("type").choice({"planar_2link", "urdf"});
+    if (s.arm.type == "urdf") {
+      arm.map_with({"type", "file", "base_link", "tip_link", "gravity"});
+      std::filesystem::path file = arm.at("file").str();
+      // relative to the scenario file's folder when the scenario came from a file
+      if (file.is_relative() && std::filesystem::exists(std::filesystem::path(source).parent_path() / file))
+        file = std::filesystem::path(source).parent_path() / file;
+      s.arm.urdf_file = std::filesystem::absolute(file).lexically_normal().string();
+      s.arm.base_link = arm.at("base_link").str();
+      s.arm.tip_link = arm.at("tip_link").str();
+      if (arm.has("gravity")) {
+        const Vec g = arm.at("gravity").vec();
+        if (g.size() != 3) arm.at("gravity").fail("must have 3 entries (the base frame's x, y, z)");
+        s.arm.gravity = g;
+      }
+      try {
+        s.arm.chain = std::make_shared<const ChainSpec>(load_urdf_chain(s.arm.urdf_file, s.arm.base_link, s.arm.tip_link));
+      } catch (const InputError& e) {
+        throw InputError("scenario: arm.file: " + std::string(e.what()));
+      }
+    } else {
+      arm.map_with({"type", "m1", "m2", "r1", "r2", "g"});
+      auto& p = s.arm.planar_2link;
+      p.m1 = arm.at("m1").num();
+      p.m2 = arm.at("m2").num();
+      p.r1 = arm.at("r1").num();
+      p.r2 = arm.at("r2").num();
+      p.g = arm.at("g").num();
+    }
 
     parse_references(top.at("references"), s.references);
 
@@ -399,11 +421,18 @@ std::string scenario_to_yaml(const Scenario& s, const std::string& comment) {
   r["name"] = s.name;
   const auto& a = s.arm.planar_2link;
   r["arm"]["type"] = s.arm.type;
-  r["arm"]["m1"] = a.m1;
-  r["arm"]["m2"] = a.m2;
-  r["arm"]["r1"] = a.r1;
-  r["arm"]["r2"] = a.r2;
-  r["arm"]["g"] = a.g;
+  if (s.arm.type == "urdf") {
+    r["arm"]["file"] = s.arm.urdf_file;  // absolute: the written scenario reads back from anywhere
+    r["arm"]["base_link"] = s.arm.base_link;
+    r["arm"]["tip_link"] = s.arm.tip_link;
+    r["arm"]["gravity"] = seq(s.arm.gravity);
+  } else {
+    r["arm"]["m1"] = a.m1;
+    r["arm"]["m2"] = a.m2;
+    r["arm"]["r1"] = a.r1;
+    r["arm"]["r2"] = a.r2;
+    r["arm"]["g"] = a.g;
+  }
   const char* schedule[] = {"same", "alternating", "cycle"};
   r["references"]["schedule"] = schedule[static_cast<int>(s.references.kind)];
   for (const auto& set : s.references.sets) {

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "ilc/core/types.hpp"
 
@@ -17,6 +18,12 @@ class Manipulator {
   virtual int dof() const = 0;         // n
   virtual int num_params() const = 0;  // m, the length of theta in Property 2
   virtual Vec theta() const = 0;       // the true parameter vector (dim m)
+  // Joint names, base to tip (default: q1..qn); a URDF arm gives its own.
+  virtual std::vector<std::string> joint_names() const {
+    std::vector<std::string> v;
+    for (int j = 1; j <= dof(); ++j) v.push_back("q" + std::to_string(j));
+    return v;
+  }
 
   virtual void mass(const Vec& q, Mat& M) const = 0;                          // M(q), n x n
   virtual void mass_dot(const Vec& q, const Vec& dq, Mat& Mdot) const = 0;   // dM/dt along q'

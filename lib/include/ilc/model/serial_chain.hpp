@@ -44,6 +44,7 @@ class SerialChain final : public Manipulator {
   explicit SerialChain(ChainSpec spec, std::string name = "serial_chain");
 
   std::string name() const override { return name_; }
+  std::vector<std::string> joint_names() const override;
   int dof() const override { return n_; }
   int num_params() const override { return kParamsPerLink * n_; }
   Vec theta() const override { return theta_; }  // standard parameters, 10 n

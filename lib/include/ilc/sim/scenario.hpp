@@ -10,6 +10,7 @@
 
 #include "ilc/control/closed_loop.hpp"
 #include "ilc/model/planar_2link.hpp"
+#include "ilc/model/urdf_chain.hpp"
 #include "ilc/plant/cvodes_plant.hpp"
 #include "ilc/plant/disturbance.hpp"
 #include "ilc/sim/identification_spec.hpp"
@@ -24,8 +25,13 @@ constexpr long kMaxGridIntervals = 1000000;
 constexpr double kMaxSignalBytes = 4.0 * (1 << 30);  // stored signal tables of one run
 
 struct ArmSpec {
-  std::string type = "planar_2link";
+  std::string type = "planar_2link";  // planar_2link | urdf
   Planar2LinkParams planar_2link;
+  // type urdf: the serial chain base_link -> tip_link of a URDF file (absolute, or relative to the
+  // scenario file when read from one), loaded once when the scenario is parsed.
+  std::string urdf_file, base_link, tip_link;
+  Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // m/s^2, in the base frame
+  std::shared_ptr<const ChainSpec> chain;
 };
 
 // (45): x_j(0) = base_j + spread_j r, r uniform on [0, 1], for q and q'.

@@ -1,0 +1,78 @@
+#include "model.hpp"
+
+#include <cmath>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "ilc/sim/scenario_yaml.hpp"
+
+namespace ilc::app {
+namespace {
+
+using json = nlohmann::json;
+
+json matrix_json(const Mat& A) {
+  json rows = json::array();
+  for (Eigen::Index i = 0; i < A.rows(); ++i) {
+    json r = json::array();
+    for (Eigen::Index j = 0; j < A.cols(); ++j) r.push_back(A(i, j));
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+json vector_json(const Vec& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+Vec state(const std::vector<double>& x, int n, const std::string& option) {
+  if (x.empty()) return Vec::Zero(n);
+  if (static_cast<int>(x.size()) != n)
+    throw InputError(option + ": has " + std::to_string(x.size()) + " entries, the arm has " + std::to_string(n) +
+                     " joints");
+  for (size_t i = 0; i < x.size(); ++i)
+    if (!std::isfinite(x[i])) throw InputError(option + "[" + std::to_string(i) + "]: must be a finite number");
+  return Eigen::Map<const Vec>(x.data(), n);
+}
+
+}  // namespace
+
+int model(const ModelOptions& o) {
+  try {
+    Scenario s = o.scenario.empty() ? paper_scenario() : load_scenario_file(o.scenario);
+    validate(s);
+    const auto arm = make_arm(s.arm);
+    const int n = arm->dof(), m = arm->num_params();
+    if (o.q.empty()) throw InputError("--q: the joint positions are required (" + std::to_string(n) + " entries)");
+    const Vec q = state(o.q, n, "--q"), dq = state(o.dq, n, "--dq"), v = state(o.v, n, "--v"),
+              dv = state(o.dv, n, "--dv");
+    Mat M(n, n), C(n, n), W(n, m);
+    Vec G(n);
+    arm->mass(q, M);
+    arm->coriolis(q, dq, C);
+    arm->gravity(q, G);
+    arm->regressor(q, dq, v, dv, W);
+    const Vec theta = arm->theta();
+    const Vec lhs = M * dv + C * v + G, rhs = W * theta;
+    json out = {{"arm", arm->name()},
+                {"scenario", o.scenario.empty() ? "embedded paper scenario" : o.scenario},
+                {"joints", arm->joint_names()},
+                {"dof", n},
+                {"num_params", m},
+                {"state", {{"q", vector_json(q)}, {"dq", vector_json(dq)}, {"v", vector_json(v)}, {"dv", vector_json(dv)}}},
+                {"M", matrix_json(M)},
+                {"C", matrix_json(C)},
+                {"G", vector_json(G)},
+                {"W", matrix_json(W)},
+                {"theta", vector_json(theta)},
+                {"theta_kind", s.arm.type == "urdf" ? "standard: ten per link, [m, m c, I about the link origin]"
+                                                     : "the model's own (the paper's (48))"},
+                // Property 2 at this state: W theta against M v' + C v + G
+                {"property2_residual", (rhs - lhs).cwiseAbs().maxCoeff()}};
+    std::cout << out.dump(2) << "\n";
+    return 0;
+  } catch (const InputError& e) {
+    std::cerr << "ilc model: " << e.what() << "\n";
+    return 2;
+  }
+}
+
+}  // namespace ilc::app
