@@ -18,6 +18,13 @@ namespace fs = std::filesystem;
 
 namespace {
 
+std::string ilc_test_read(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
 struct Result {
   int code = -1;
   std::string output;  // stdout and stderr together
@@ -271,11 +278,43 @@ BOOST_AUTO_TEST_CASE(urdf_arm_in_a_scenario) {
   std::ifstream in(d / "sim/summary.json");
   const nlohmann::json sum = nlohmann::json::parse(in);
   BOOST_TEST(sum["scenario"]["arm"]["type"].get<std::string>() == "urdf");
-  // a missing URDF, or a tip that is not in it: refused before anything runs
-  std::string bad = y;
-  bad.replace(bad.find("tip_link: link2"), std::string("tip_link: link2").size(), "tip_link: link9");
-  Result rb = run("simulate " + d.file("bad.yaml", bad) + " --no-plots --out " + (d / "bad"));
-  BOOST_TEST(rb.code == 2);
-  BOOST_TEST(contains(rb.output, "arm.file"), rb.output);
-  BOOST_TEST(contains(rb.output, "link9"), rb.output);
+  // refused before anything runs, naming the field: a tip that is not in the file, a missing file,
+  // a gravity of the wrong length; and ilc identify, which needs base parameters
+  const auto refused = [&](const std::string& from, const std::string& to, const std::string& needle) {
+    std::string bad = y;
+    bad.replace(bad.find(from), from.size(), to);
+    Result rb = run("simulate " + d.file("bad.yaml", bad) + " --no-plots --out " + (d / "bad"));
+    BOOST_TEST(rb.code == 2, to);
+    BOOST_TEST(contains(rb.output, needle), rb.output);
+  };
+  refused("tip_link: link2", "tip_link: link9", "link9");
+  refused("planar_2link.urdf", "no_such_arm.urdf", "arm.file");
+  refused("gravity: [0, -9.8, 0]", "gravity: [0, -9.8]", "arm.gravity");
+  Result ri = run("identify " + scenario + " --no-compare --no-plots --out " + (d / "id"));
+  BOOST_TEST(ri.code == 2);
+  BOOST_TEST(contains(ri.output, "base (identifiable) parameters"), ri.output);
+  // a relative file is read from the scenario's folder, wherever the command runs
+  fs::copy_file(std::string(ILC_SOURCE_DIR) + "/examples/urdf/planar_2link.urdf", d / "arm.urdf");
+  std::string rel = y;
+  const std::string abs_file = std::string(ILC_SOURCE_DIR) + "/examples/urdf/planar_2link.urdf";
+  rel.replace(rel.find(abs_file), abs_file.size(), "arm.urdf");
+  Result rr = run("model " + d.file("rel.yaml", rel) + args);
+  BOOST_TEST(rr.code == 0, rr.output);
+  // without limits.torque, the URDF's effort limits are the torque limits (and the rate default)
+  std::string urdf = ilc_test_read(abs_file);
+  for (const char* j : {"joint1", "joint2"}) {
+    const std::string from = std::string("<joint name=\"") + j + "\" type=\"continuous\">";
+    BOOST_REQUIRE(urdf.find(from) != std::string::npos);
+    urdf.replace(urdf.find(from), from.size(),
+                 std::string("<joint name=\"") + j + "\" type=\"revolute\"><limit lower=\"-3\" upper=\"3\" velocity=\"5\" effort=\"" +
+                     (std::string(j) == "joint1" ? "30" : "12") + "\"/>");
+  }
+  std::string lim = rel;
+  lim.replace(lim.find("arm.urdf"), std::string("arm.urdf").size(), d.file("effort.urdf", urdf));
+  lim = lim.substr(0, lim.find("\nlimits:")) + lim.substr(lim.find("\ntuning:"));
+  const ilc::Scenario sl = ilc::parse_scenario(lim, d / "lim.yaml");
+  BOOST_REQUIRE(sl.limits.torque.size() == 2);
+  BOOST_TEST(sl.limits.torque[0] == 30.0);
+  BOOST_TEST(sl.limits.torque[1] == 12.0);
+  BOOST_TEST(sl.limits.torque_rate[1] == 2 * M_PI * 50 * 12.0);
 }

@@ -269,9 +269,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     if (s.arm.type == "urdf") {
       arm.map_with({"type", "file", "base_link", "tip_link", "gravity"});
       std::filesystem::path file = arm.at("file").str();
-      // relative to the scenario file's folder when the scenario came from a file
-      if (file.is_relative() && std::filesystem::exists(std::filesystem::path(source).parent_path() / file))
-        file = std::filesystem::path(source).parent_path() / file;
+      // relative to the scenario file's folder when the scenario came from a file (load_scenario_file
+      // passes its path as the source); the embedded scenario has no folder: the working directory
+      const std::filesystem::path folder = std::filesystem::path(source).parent_path();
+      if (file.is_relative() && std::filesystem::is_regular_file(source)) file = folder / file;
       s.arm.urdf_file = std::filesystem::absolute(file).lexically_normal().string();
       s.arm.base_link = arm.at("base_link").str();
       s.arm.tip_link = arm.at("tip_link").str();
@@ -384,6 +385,18 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
       }
     }
     if (top.has("limits")) parse_limits(top.at("limits"), s.limits);
+    if (s.arm.type == "urdf" && s.limits.torque.size() == 0) {
+      // Default: the URDF's effort limits, when every joint has one (and the rate default with it,
+      // unless the scenario sets limits.torque_rate, e.g. off).
+      const auto& joints = s.arm.chain->joints;
+      Vec effort(static_cast<Eigen::Index>(joints.size()));
+      for (size_t j = 0; j < joints.size(); ++j) effort[static_cast<Eigen::Index>(j)] = joints[j].effort;
+      if (effort.allFinite() && (effort.array() > 0).all()) {
+        s.limits.torque = effort;
+        const bool rate_given = top.has("limits") && top.at("limits").has("torque_rate");
+        if (!rate_given) s.limits.torque_rate = 2 * M_PI * ArmLimits::kDefaultRateBandwidthHz * effort;
+      }
+    }
     if (top.has("tuning")) parse_tuning(top.at("tuning"), s.tuning);
     if (top.has("identification")) parse_identification(top.at("identification"), s.identification);
     validate(s);
