@@ -72,12 +72,12 @@ int identify(const IdentifyCliOptions& o) {
                 r.seconds_with_sensitivities, r.seconds_without_sensitivities,
                 r.seconds_with_sensitivities / r.seconds_without_sensitivities);
   if (r.comparison) {
-    const auto& c = *r.comparison;
+    const auto& c = r.comparison->median;
     std::printf("ILC warm-started from the %s estimate against from 0, medians over %d sequences of draws:\n"
                 "  J_0 x %.3g, J_last x %.3g, mean J over the second half x %.3g, final max|q~| x %.3g\n",
                 r.estimates.back().method.c_str(), o.ilc_draws, c.J_first, c.J_last, c.J_mean_second_half,
                 c.max_q_err_last);
-    const auto& d = r.comparison_runs->draws.front();
+    const auto& d = r.comparison->draws.front();
     const auto& rc = d.cold.records.back();
     const auto& rw = d.warm.records.back();
     std::printf("  final iteration k = %d, seed %llu:   %-28s %-28s\n", rc.k, static_cast<unsigned long long>(d.seed),

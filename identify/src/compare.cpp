@@ -9,25 +9,12 @@
 #include "ilc/io/csv.hpp"
 #include "ilc/io/plots.hpp"
 #include "ilc/sim/draws.hpp"
+#include "outputs.hpp"
 
 namespace ilc::identify {
 namespace {
 
 using json = nlohmann::json;
-
-std::string num(double v) {
-  std::string s;
-  append_number(s, v);
-  return s;
-}
-
-json vec_json(const Vec& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t h = v.size() / 2;
-  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
-}
 
 double mean_second_half(const IlcHistory& h) {
   const size_t K = h.records.size();

@@ -206,7 +206,7 @@ Estimate least_squares(const Manipulator& arm, const Measurement& m, const Least
   }
   Estimate e = solve(problem, theta, residuals, 100, "least-squares");
   if (o.loss == "none" && e.covariance_white.allFinite()) {
-    // Newey-West: bread B = (sum W_i^T W_i)^-1 (Ceres's unscaled covariance), meat
+    // Newey-West: bread B = (sum W_i^T W_i)^-1 (what Ceres's covariance is before scaling), meat
     // sum over lags l <= L of (1 - l / (L + 1)) (Gamma_l + Gamma_l^T), Gamma_l = sum_i g_i g_{i+l}^T,
     // g_i = W_i^T r_i; L = 4 / cutoff seconds, the filter's transient (as trimmed_samples), past
     // which the filtered residuals' correlation has died out. Measured RMS of error / standard

@@ -84,8 +84,7 @@ double median_seconds(const std::function<void()>& f, int runs) {
     f();
     t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
-  std::sort(t.begin(), t.end());
-  return t[t.size() / 2];
+  return median(t);
 }
 
 }  // namespace
@@ -204,10 +203,12 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
     // The cost of sensitivities: one simulation of the first segment (the whole record in closed
     // loop) without and with them, at the least-squares theta (output error's may have failed).
     const auto seg = segments_of(fit, oe.segment_seconds).front();
-    const Vec x0 = oe.x0.size() > 0 && oe.segment_seconds == 0
-                       ? oe.x0
-                       : Vec((Vec(2 * n) << estimate_kinematics(fit, filter).q.row(0).transpose(),
-                              estimate_kinematics(fit, filter).dq.row(0).transpose()).finished());
+    Vec x0 = oe.x0;
+    if (x0.size() == 0 || oe.segment_seconds > 0) {
+      const Kinematics k = estimate_kinematics(fit, filter);
+      x0.resize(2 * n);
+      x0 << k.q.row(0).transpose(), k.dq.row(0).transpose();
+    }
     try {
       Mat dt, dx;
       res.seconds_without_sensitivities =
@@ -226,7 +227,6 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
     if (syn_val) res.validation_rmse_truth.push_back(truth_rmse(arm, syn_val->truth, syn_val->ddq, e.theta, trim));
   }
 
-  std::optional<Comparison> cmp;
   if (o.compare) {
     std::fprintf(stderr, "ilc identify: the error-tracking ILC from theta = 0 and warm-started, %d sequence%s of draws...\n",
                  o.ilc_draws, o.ilc_draws > 1 ? "s" : "");
@@ -236,15 +236,13 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
     const Estimate* from = &ls;
     for (const Estimate& e : res.estimates)
       if (e.converged) from = &e;
-    cmp = compare_warm_start(s, from->theta, from->method, o.ilc_draws, ro);
-    res.comparison = cmp->median;
-    res.comparison_runs = cmp;
+    res.comparison = compare_warm_start(s, from->theta, from->method, o.ilc_draws, ro);
   }
 
   // Outputs, staged: every file appears at once or not at all.
   StagedDirectory staged(out, kMarker);
   const OutputInputs in{s, o, arm, fit, val, filter, oe, syn ? &*syn : nullptr, es_used ? &*es_used : nullptr,
-                        syn_q_noise, syn_tau_noise, cmp ? &*cmp : nullptr};
+                        syn_q_noise, syn_tau_noise, res.comparison ? &*res.comparison : nullptr};
   write_outputs(staged.path(), in, res);
   staged.commit();
   return res;

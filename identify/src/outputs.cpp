@@ -129,7 +129,7 @@ void write_outputs(const std::string& dir_name, const OutputInputs& in, const Id
     json j = {{"method", e.method}, {"theta", vec_json(e.theta)}, {"std_error", vec_json(e.std_error)},
               {"std_error_white", vec_json(e.covariance_white.diagonal().cwiseSqrt())},
               {"covariance", e.method == "least-squares" && e.hac_lags > 0
-                                 ? "Newey-West, " + std::to_string(e.hac_lags) + " lags, Ceres's (J^T J)^-1 as the bread"
+                                 ? "Newey-West, " + std::to_string(e.hac_lags) + " lags, (J^T J)^-1 as the bread"
                                  : std::string("Ceres, (J^T J)^-1 scaled by the residual variance")},
               {"residual_rms", e.residual_rms}, {"jacobian_condition", e.jacobian_condition}, {"residuals", e.residuals}, {"ceres_iterations", e.iterations},
               {"ceres_seconds", e.seconds}, {"termination", e.termination}, {"converged", e.converged},

@@ -3,6 +3,7 @@
 // validation_torque.csv, the comparison's CSVs, report.json and the plots. Internal to identify/.
 #pragma once
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
@@ -33,6 +34,13 @@ void write_outputs(const std::string& dir, const OutputInputs& in, const Identif
 inline double sample_step(const Measurement& m) { return (m.t.back() - m.t.front()) / (m.samples() - 1); }
 
 inline nlohmann::json vec_json(const Vec& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+
+// The median (an even count averages the middle two).
+inline double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t h = v.size() / 2;
+  return v.size() % 2 ? v[h] : 0.5 * (v[h - 1] + v[h]);
+}
 
 inline std::string num(double v) {
   std::string s;

@@ -62,19 +62,20 @@ Vec ArmOde::params() const {
 }
 
 void ArmOde::torque(double t, const double* x, double* tau) const {
-  feedforward(t, tau);
-  if (!ref_) return;
-  Vec qdv(n_), dqdv(n_);  // outputs only: allocation is fine here
-  ref_(t, qdv.data(), dqdv.data());
-  for (int j = 0; j < n_; ++j)
-    tau[j] += kp_[j] * (qdv[j] - x[j]) + kd_[j] * (dqdv[j] - x[n_ + j]);
+  Vec qd(n_), dqd(n_);  // outputs only: allocation is fine here
+  torque_law(t, x, qd.data(), dqd.data(), tau);
 }
 
-void ArmOde::feedforward(double t, double* tau) const {
+// tau = tau_ff(t) + Kp (q_d - q) + Kd (q_d' - q'); q_d, q_d' are left in qd, dqd (when there is
+// a reference) for the sensitivities.
+void ArmOde::torque_law(double t, const double* x, double* qd, double* dqd, double* tau) const {
   if (ff_.values.size() == 0)
     std::fill(tau, tau + n_, 0.0);
   else
     ff_.at(t, tau);
+  if (!ref_) return;
+  ref_(t, qd, dqd);
+  for (int j = 0; j < n_; ++j) tau[j] += kp_[j] * (qd[j] - x[j]) + kd_[j] * (dqd[j] - x[n_ + j]);
 }
 
 void ArmOde::mass_and_bias(const double* x) {
@@ -100,11 +101,7 @@ int ArmOde::rhs(double t, const double* x, double* xdot) {
   for (int j = 0; j < 2 * n_; ++j)
     if (!std::isfinite(x[j])) return 1;  // recoverable: CVODES retries with a smaller step
   mass_and_bias(x);
-  feedforward(t, tau_.data());
-  if (ref_) {
-    ref_(t, qd_.data(), dqd_.data());
-    for (int j = 0; j < n_; ++j) tau_[j] += kp_[j] * (qd_[j] - x[j]) + kd_[j] * (dqd_[j] - x[n_ + j]);
-  }
+  torque_law(t, x, qd_.data(), dqd_.data(), tau_.data());
   llt_.compute(M_);
   if (llt_.info() != Eigen::Success) {
     std::ostringstream os;

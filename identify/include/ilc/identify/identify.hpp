@@ -42,8 +42,7 @@ struct IdentifyResult {
   std::optional<ExcitationDesign> excitation;
   double seconds_without_sensitivities = 0.0, seconds_with_sensitivities = 0.0;  // medians of 5
   int sensitivity_parameters = 0;
-  std::optional<WarmStartRatios> comparison;  // medians over the sequences of draws
-  std::optional<Comparison> comparison_runs;  // every run of the comparison
+  std::optional<Comparison> comparison;     // every run of the comparison, and their medians
 };
 
 // The seed of the validation record (excitation and noise) for a run with `seed`: a splitmix64

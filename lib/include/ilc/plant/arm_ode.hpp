@@ -48,7 +48,7 @@ class ArmOde final : public OdeSystem {
  private:
   // M(q; theta) and h = C(q, q'; theta) q' + G(q; theta), both from the regressor alone.
   void mass_and_bias(const double* x);
-  void feedforward(double t, double* tau) const;
+  void torque_law(double t, const double* x, double* qd, double* dqd, double* tau) const;
 
   const Manipulator& arm_;
   int n_, m_;
