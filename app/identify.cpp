@@ -1,5 +1,6 @@
 #include "identify.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -51,14 +52,26 @@ int identify(const IdentifyCliOptions& o) {
     return 3;
   }
   const int m = r.estimates.empty() ? 0 : static_cast<int>(r.estimates[0].theta.size());
-  std::printf("%-14s %-7s %14s %12s %12s\n", "method", "param", "estimate", "std error", r.truth ? "rel. error" : "");
+  const std::vector<std::string> names = ilc::make_arm(s.arm)->parameter_names();
+  int w = 5;
+  for (const std::string& nm : names) w = std::max(w, static_cast<int>(nm.size()));
+  std::printf("%-14s %-*s %14s %12s", "method", w, "param", "estimate", "std error");
+  if (r.truth) std::printf(" %12s %10s", "rel. error", "err/s.e.");
+  std::printf("\n");
   bool converged = true;
   for (size_t i = 0; i < r.estimates.size(); ++i) {
     const auto& e = r.estimates[i];
     converged = converged && e.converged;
     for (int p = 0; p < m; ++p) {
-      std::printf("%-14s theta%-2d %14.8g %12.3g", e.method.c_str(), p + 1, e.theta[p], e.std_error[p]);
-      if (r.truth) std::printf(" %12.3e", e.theta[p] / (*r.truth)[p] - 1.0);
+      std::printf("%-14s %-*s %14.8g %12.3g", e.method.c_str(), w, names[p].c_str(), e.theta[p], e.std_error[p]);
+      if (r.truth) {
+        const double t = (*r.truth)[p], err = e.theta[p] - t;
+        if (t != 0.0)
+          std::printf(" %12.3e", err / t);
+        else
+          std::printf(" %12s", "(truth 0)");
+        std::printf(" %10.2f", err / e.std_error[p]);
+      }
       std::printf("\n");
     }
     std::printf("%-14s Ceres: %d iterations, %.3f s, %s\n", e.method.c_str(), e.iterations, e.seconds,

@@ -4,6 +4,8 @@
 #include <iostream>
 #include <nlohmann/json.hpp>
 
+#include "ilc/model/serial_chain.hpp"
+#include "ilc/sim/scenario.hpp"
 #include "ilc/sim/scenario_yaml.hpp"
 
 namespace ilc::app {
@@ -63,10 +65,32 @@ int model(const ModelOptions& o) {
                 {"G", vector_json(G)},
                 {"W", matrix_json(W)},
                 {"theta", vector_json(theta)},
-                {"theta_kind", s.arm.type == "urdf" ? "standard: ten per link, [m, m c, I about the link origin]"
-                                                     : "the model's own (the paper's (48))"},
+                {"parameter_names", arm->parameter_names()},
                 // Property 2 at this state: W theta against M v' + C v + G
                 {"property2_residual", (rhs - lhs).cwiseAbs().maxCoeff()}};
+    if (const auto* chain = dynamic_cast<const SerialChain*>(arm.get())) {
+      const bool base = chain->parameters() == SerialChain::Parameters::kBase;
+      out["theta_kind"] = base ? "base: identifiable combinations of the standard parameters"
+                               : "standard: ten per link, [m, m c, I about the link origin] (+ armatures)";
+      const std::vector<std::string> names = chain->standard_names();
+      out["standard"] = {{"names", names}, {"theta", vector_json(chain->standard_theta())}};
+      // theta_b[i] = theta_s[kept[i]] + sum_d K(i, d) theta_s[dependent[d]]
+      const BaseParameters& bp = chain->base();
+      const Vec tb = bp.to_base(chain->standard_theta());
+      json list = json::array();
+      for (int i = 0; i < bp.size(); ++i) {
+        json plus = json::object();
+        for (size_t d = 0; d < bp.dependent.size(); ++d)
+          if (bp.K(i, static_cast<Eigen::Index>(d)) != 0.0)
+            plus[names[bp.dependent[d]]] = bp.K(i, static_cast<Eigen::Index>(d));
+        list.push_back({{"name", names[bp.kept[i]]}, {"value", tb[i]}, {"plus", plus}});
+      }
+      out["base"] = {{"parameters", list},
+                     {"smallest_kept_residual", bp.smallest_kept_residual},
+                     {"largest_dropped_residual", bp.largest_dropped_residual}};
+    } else {
+      out["theta_kind"] = "the model's own (the paper's (48))";
+    }
     std::cout << out.dump(2) << "\n";
     return 0;
   } catch (const InputError& e) {

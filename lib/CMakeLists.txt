@@ -10,6 +10,7 @@ add_library(ilc_lib
   src/core/types.cpp
   src/model/manipulator.cpp
   src/model/planar_2link.cpp
+  src/model/base_parameters.cpp
   src/model/serial_chain.cpp
   src/model/urdf_chain.cpp
   src/trajectory/reference.cpp

@@ -115,9 +115,9 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
     FLAGS_minloglevel = 2;
     google::InitGoogleLogging("ilc");
   });
-  if (s.arm.type == "urdf")
-    throw InputError("arm.type = urdf: ilc identify needs the base (identifiable) parameters of a URDF arm, which "
-                     "are not implemented yet: its 10 standard parameters per link are never all identifiable");
+  if (s.arm.type == "urdf" && s.arm.parameters == "standard")
+    throw InputError("arm.parameters = standard: the ten standard parameters per link are never all identifiable; "
+                     "ilc identify needs arm.parameters: base (the default)");
   if (o.compare && o.ilc_draws > 1 && !s.draws.empty())
     throw InputError("--ilc-draws: the scenario gives its random numbers explicitly (run.draws): use --ilc-draws 1");
   check_output_folder(out, kMarker);

@@ -66,11 +66,19 @@ void write_outputs(const std::string& dir_name, const OutputInputs& in, const Id
     write_file_atomic((dir / "residuals.csv").string(), csv);
   }
   {
-    std::string csv = "method,parameter,estimate,std_error,truth,relative_error\n";
+    // relative_error is empty where the truth is 0 (a base parameter of a symmetric link)
+    std::string csv = "method,parameter,estimate,std_error,truth,relative_error,error_over_std_error\n";
+    const std::vector<std::string> names = arm.parameter_names();
     for (const Estimate& e : res.estimates)
       for (int i = 0; i < m; ++i) {
-        csv += e.method + ",theta" + std::to_string(i + 1) + "," + num(e.theta[i]) + "," + num(e.std_error[i]) + ",";
-        csv += res.truth ? num((*res.truth)[i]) + "," + num(e.theta[i] / (*res.truth)[i] - 1.0) : std::string(",");
+        csv += e.method + "," + names[i] + "," + num(e.theta[i]) + "," + num(e.std_error[i]) + ",";
+        if (res.truth) {
+          const double t = (*res.truth)[i];
+          csv += num(t) + "," + (t != 0.0 ? num(e.theta[i] / t - 1.0) : std::string()) + "," +
+                 num((e.theta[i] - t) / e.std_error[i]);
+        } else {
+          csv += ",,";
+        }
         csv += "\n";
       }
     write_file_atomic((dir / "estimates.csv").string(), csv);
@@ -168,15 +176,16 @@ void write_outputs(const std::string& dir_name, const OutputInputs& in, const Id
         const Estimate& e = res.estimates[i];
         std::string d;
         for (int p = 0; p < m; ++p)
-          d += num(p + 1 + 0.1 * static_cast<double>(i)) + " " + num(100 * (e.theta[p] / (*res.truth)[p] - 1)) + " " +
-               num(100 * e.std_error[p] / std::abs((*res.truth)[p])) + "\n";
+          d += num(p + 1 + 0.1 * static_cast<double>(i)) + " " +
+               num((e.theta[p] - (*res.truth)[p]) / e.std_error[p]) + " 1\n";
         const std::string name = "e" + std::to_string(i);
         data.emplace_back(name, d);
         plot += std::string(i ? ", " : "") + "@" + name + "@ u 1:2:3 w yerrorbars pt 7 t '" + e.method + "'";
       }
       gnuplot_png((dir / "parameter_errors.png").string(),
-                  "set title 'relative parameter error, bars: 1 standard error'; set xlabel 'parameter theta_i'; "
-                  "set ylabel 'error [%]'; set xtics 1; set xrange [0.5:" + std::to_string(m) + ".5]; "
+                  "set title 'parameter error in standard errors (bars: 1)'; set xlabel 'parameter theta_i'; "
+                  "set ylabel '(estimate - truth) / standard error'; set xtics " + std::to_string(m > 12 ? 5 : 1) +
+                  "; set xrange [0.5:" + std::to_string(m) + ".5]; "
                   "set grid y; plot " + plot,
                   data, 800, 500);
     }

@@ -245,8 +245,9 @@ BOOST_AUTO_TEST_CASE(model_prints_the_arm_at_a_state) {
 
 // The paper's arm written as a URDF (examples/urdf/planar_2link.urdf, gravity along -y) is read
 // as the same arm: M, C and G at a state equal the hand-written model's to 1e-12 (two routes,
-// rounding only); its regressor has the 20 standard parameters instead of (48)'s 3, so the
-// adaptive law is a different one and a simulation runs (2 iterations) without being compared.
+// rounding only); its regressor has the 6 base parameters instead of (48)'s 3, so the adaptive
+// law is a different one and a simulation runs (2 iterations) without being compared (the
+// frozen-learning comparison is in test_end_to_end.cpp).
 BOOST_AUTO_TEST_CASE(urdf_arm_in_a_scenario) {
   const TempDir d;
   const std::string arm_block = "arm:\n  type: urdf\n  file: " + std::string(ILC_SOURCE_DIR) +
@@ -263,7 +264,7 @@ BOOST_AUTO_TEST_CASE(urdf_arm_in_a_scenario) {
   BOOST_REQUIRE(rp.code == 0);
   const nlohmann::json ju = nlohmann::json::parse(ru.output.substr(ru.output.find('{')));
   const nlohmann::json jp = nlohmann::json::parse(rp.output.substr(rp.output.find('{')));
-  BOOST_TEST(ju["num_params"].get<int>() == 20);
+  BOOST_TEST(ju["num_params"].get<int>() == 6);  // the base set: ZZ1R, MX1R, MY1, ZZ2, MX2, MY2
   BOOST_TEST((ju["joints"] == nlohmann::json({"joint1", "joint2"})));
   BOOST_TEST(ju["property2_residual"].get<double>() < 1e-12);
   for (int i = 0; i < 2; ++i) {
@@ -290,9 +291,28 @@ BOOST_AUTO_TEST_CASE(urdf_arm_in_a_scenario) {
   refused("tip_link: link2", "tip_link: link9", "link9");
   refused("planar_2link.urdf", "no_such_arm.urdf", "arm.file");
   refused("gravity: [0, -9.8, 0]", "gravity: [0, -9.8]", "arm.gravity");
+  // ilc identify on the URDF arm identifies its six base parameters (ZZ1R, MX1R, MY1, ZZ2, MX2,
+  // MY2); each estimate within 5 of its standard errors of the truth (4.4 sigma has a 1e-5
+  // chance per parameter if the standard errors are right: a failure means they are not)
   Result ri = run("identify " + scenario + " --no-compare --no-plots --out " + (d / "id"));
-  BOOST_TEST(ri.code == 2);
-  BOOST_TEST(contains(ri.output, "base (identifiable) parameters"), ri.output);
+  BOOST_TEST(ri.code == 0, ri.output);
+  std::ifstream rin(d / "id/report.json");
+  const nlohmann::json rep = nlohmann::json::parse(rin);
+  BOOST_TEST_MESSAGE("identify on the URDF arm: " << ri.output);
+  for (const auto& e : rep["estimates"]) {
+    BOOST_REQUIRE_EQUAL(e["theta"].size(), 6u);
+    for (int p = 0; p < 6; ++p) {
+      const double z = (e["theta"][p].get<double>() - rep["truth"][p].get<double>()) /
+                       e["std_error"][p].get<double>();
+      BOOST_TEST(std::abs(z) < 5.0, e["method"] << " parameter " << p << ": " << z << " standard errors off");
+    }
+  }
+  // the standard set is refused: it is never identifiable
+  std::string st = y;
+  st.replace(st.find("gravity: [0, -9.8, 0]"), 21, "gravity: [0, -9.8, 0]\n  parameters: standard");
+  Result rst = run("identify " + d.file("std.yaml", st) + " --no-compare --no-plots --out " + (d / "id2"));
+  BOOST_TEST(rst.code == 2);
+  BOOST_TEST(contains(rst.output, "arm.parameters = standard"), rst.output);
   // a relative file is read from the scenario's folder, wherever the command runs
   fs::copy_file(std::string(ILC_SOURCE_DIR) + "/examples/urdf/planar_2link.urdf", d / "arm.urdf");
   std::string rel = y;

@@ -126,3 +126,57 @@ BOOST_AUTO_TEST_CASE(disturbance_shapes_are_validated_and_round_trip) {
            std::string::npos;
   });
 }
+
+// The paper's arm written as a URDF (examples/urdf/planar_2link.urdf) simulates as the
+// hand-written arm. The adaptive law itself cannot be compared: the URDF arm's base set has six
+// parameters (ZZ1R, MX1R, MY1, ZZ2, MX2, MY2) where (48) ties them into three by the point
+// masses, so the two learn different theta_k. With learning frozen at the truth (gamma1 = 0,
+// thetahat_{-1} = theta, both exact: W theta = M v' + C v + G in either basis), the closed loops
+// are the same ODE, and every metric of every iteration must agree to the solver's tolerance.
+BOOST_AUTO_TEST_CASE(urdf_paper_arm_simulates_as_the_hand_written_arm) {
+  Scenario hand = paper_scenario();
+  hand.iterations = 4;
+  hand.store = {};
+  hand.controller.gains.gamma1 = 0.0;
+  std::string y = paper_scenario_yaml();
+  const size_t a = y.find("arm:"), b = y.find("\nreferences:");
+  BOOST_REQUIRE(a != std::string::npos && b != std::string::npos);
+  y = y.substr(0, a) + "arm:\n  type: urdf\n  file: " + std::string(ILC_SOURCE_DIR) +
+      "/examples/urdf/planar_2link.urdf\n  base_link: base_link\n  tip_link: link2\n"
+      "  gravity: [0, -9.8, 0]\n" + y.substr(b);
+  Scenario urdf = parse_scenario(y, "test");
+  urdf.iterations = hand.iterations;
+  urdf.store = {};
+  urdf.controller.gains.gamma1 = 0.0;
+  // Tight tolerances, so that what is left is the two models' rounding, not the solver's error.
+  for (Scenario* sc : {&hand, &urdf}) {
+    sc->solver.rtol = 1e-10;
+    sc->solver.atol = 1e-12;
+  }
+  const Draws d = draw_uniform(2, hand.iterations, hand.seed);
+  for (const Scheme scheme : {Scheme::kErrorTracking, Scheme::kInitialRectifying}) {
+    RunOptions oh, ou;
+    oh.theta_init = make_arm(hand.arm)->theta();
+    ou.theta_init = make_arm(urdf.arm)->theta();
+    BOOST_REQUIRE_EQUAL(ou.theta_init.size(), 6);
+    const RunResult rh = run_scheme(hand, scheme, d, {}, oh), ru = run_scheme(urdf, scheme, d, {}, ou);
+    double worst = 0.0;
+    for (size_t k = 0; k < rh.records.size(); ++k) {
+      const IterationRecord &h = rh.records[k], &u = ru.records[k];
+      // rtol 1e-10: two integrations of one ODE whose right-hand sides differ by rounding
+      // (1e-16) differ by the solver's error, about 1e-9 on quantities of size 1 (J ~ 0.1,
+      // errors ~ 1e-3, torques ~ 20, compared over 100); 1e-8 leaves a factor 10.
+      const auto close = [&](const char* what, double x, double z) {
+        worst = std::max(worst, std::abs(x - z));
+        BOOST_TEST(std::abs(x - z) <= 1e-8, what << " at k = " << k << ": " << x << " vs " << z);
+      };
+      close("J", h.J, u.J);
+      for (int j = 0; j < 2; ++j) {
+        close("max|q~|", h.max_abs_q_err[j], u.max_abs_q_err[j]);
+        close("max|dq~|", h.max_abs_dq_err[j], u.max_abs_dq_err[j]);
+        close("max|tau| / 100", h.max_abs_tau[j] / 100.0, u.max_abs_tau[j] / 100.0);
+      }
+    }
+    BOOST_TEST_MESSAGE(to_string(scheme) << ": URDF vs hand-written arm, worst metric difference " << worst);
+  }
+}

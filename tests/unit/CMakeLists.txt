@@ -32,6 +32,7 @@ endforeach()
 # pluginlib) and fails outside a ROS workspace, so the two libraries are found directly.
 find_library(ILC_OROCOS_KDL_LIBRARY orocos-kdl REQUIRED)
 find_library(ILC_KDL_PARSER_LIBRARY kdl_parser REQUIRED)
+target_sources(unit_test_serial_chain PRIVATE reference_chain.cpp)
 target_link_libraries(unit_test_serial_chain PRIVATE
   ${ILC_KDL_PARSER_LIBRARY} ${ILC_OROCOS_KDL_LIBRARY})
 target_compile_definitions(unit_test_serial_chain PRIVATE

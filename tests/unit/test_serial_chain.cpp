@@ -8,6 +8,7 @@
 #include <random>
 #include <string>
 
+#include <Eigen/SVD>
 #include <kdl/chaindynparam.hpp>
 #include <kdl/tree.hpp>
 #include <kdl_parser/kdl_parser.hpp>
@@ -16,6 +17,7 @@
 #include "ilc/model/planar_2link.hpp"
 #include "ilc/model/serial_chain.hpp"
 #include "ilc/model/urdf_chain.hpp"
+#include "reference_chain.hpp"
 #include "test_support.hpp"
 
 using ilc::ChainSpec;
@@ -37,6 +39,7 @@ struct Arm {
 
 const Arm kPlanar{kDir + "/planar_2link.urdf", "base_link", "link2", {0.0, -9.8, 0.0}};
 const Arm kArm3{kDir + "/arm_3dof.urdf", "base_link", "tool", {0.0, 0.0, -9.81}};
+const Arm kPuma{kDir + "/puma560.urdf", "base_link", "flange", {0.0, 0.0, -9.81}};
 
 // A prismatic joint between two revolute ones, with tilted origins and axes (a string URDF).
 const char* kPrismaticUrdf = R"(<robot name="rpr">
@@ -63,10 +66,15 @@ std::string write_temp(const std::string& name, const std::string& text) {
   return path;
 }
 
-SerialChain make_chain(const Arm& arm) {
+ChainSpec load(const Arm& arm) {
   ChainSpec spec = ilc::load_urdf_chain(arm.file, arm.base, arm.tip);
   spec.gravity = arm.gravity;
-  return SerialChain(spec, arm.file);
+  return spec;
+}
+
+SerialChain make_chain(const Arm& arm,
+                       SerialChain::Parameters set = SerialChain::Parameters::kBase) {
+  return SerialChain(load(arm), arm.file, set);
 }
 
 Vec random_vec(std::mt19937_64& gen, int n, double lo, double hi) {
@@ -194,7 +202,7 @@ std::string inertial(const std::string& mass, const std::string& moments) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(planar_urdf_equals_planar_2link) {
-  const SerialChain arm = make_chain(kPlanar);
+  const SerialChain arm = make_chain(kPlanar, SerialChain::Parameters::kStandard);
   const ilc::Planar2Link ref(ilc::Planar2LinkParams{});
   BOOST_REQUIRE_EQUAL(arm.dof(), 2);
   BOOST_REQUIRE_EQUAL(arm.num_params(), 20);
@@ -228,7 +236,7 @@ BOOST_AUTO_TEST_CASE(planar_urdf_equals_planar_2link) {
 
 BOOST_AUTO_TEST_CASE(standard_parameters_of_point_masses) {
   const SerialChain arm = make_chain(kPlanar);
-  const Vec th = arm.theta();
+  const Vec th = arm.standard_theta();
   // Link 2: m = 0.5 at (0.8, 0, 0): m c_x = 0.4, I_o = m diag(0, r^2, r^2) = (0, 0.32, 0.32).
   constexpr double kTol = 1e-15;  // exact decimal arithmetic on a few operands
   ILC_CHECK_ABS("m2", th[10], 0.5, kTol);
@@ -239,14 +247,142 @@ BOOST_AUTO_TEST_CASE(standard_parameters_of_point_masses) {
 }
 
 BOOST_AUTO_TEST_CASE(properties_hold_for_every_arm) {
-  check_properties(make_chain(kPlanar), 1);
-  check_properties(make_chain(kArm3), 2);
-  check_properties(SerialChain(ilc::load_urdf_chain_from_string(kPrismaticUrdf, "b", "l3"),
-                               "rpr"), 3);
+  for (const auto set : {SerialChain::Parameters::kBase, SerialChain::Parameters::kStandard}) {
+    check_properties(make_chain(kPlanar, set), 1);
+    check_properties(make_chain(kArm3, set), 2);
+    check_properties(make_chain(kPuma, set), 4);
+    check_properties(SerialChain(ilc::load_urdf_chain_from_string(kPrismaticUrdf, "b", "l3"),
+                                 "rpr", set), 3);
+  }
 }
 
+// The recursive algorithms against the energy-based reference (reference_chain.hpp), which
+// shares no code with them: M, the whole Christoffel matrix C (not only C times q'), G and
+// every column of the standard regressor.
+BOOST_AUTO_TEST_CASE(recursive_algorithms_equal_the_energy_based_reference) {
+  const ChainSpec prismatic = ilc::load_urdf_chain_from_string(kPrismaticUrdf, "b", "l3");
+  for (const ChainSpec& spec : {load(kPlanar), load(kArm3), load(kPuma), prismatic}) {
+    const SerialChain arm(spec, spec.tip_link, SerialChain::Parameters::kStandard);
+    const ilc_test::ReferenceChain ref(spec);
+    const int n = arm.dof(), m = arm.num_params();
+    std::mt19937_64 gen(99);
+    Mat M(n, n), Mr(n, n), C(n, n), Cr(n, n), W(n, m), Wr(n, m);
+    Vec G(n), Gr(n);
+    double worst = 0.0;
+    for (int s = 0; s < kStates; ++s) {
+      const Vec q = random_q(gen, arm), dq = random_vec(gen, n, -2, 2);
+      const Vec v = random_vec(gen, n, -2, 2), dv = random_vec(gen, n, -5, 5);
+      arm.mass(q, M);
+      ref.mass(q, Mr);
+      arm.coriolis(q, dq, C);
+      ref.coriolis(q, dq, Cr);
+      arm.gravity(q, G);
+      ref.gravity(q, Gr);
+      arm.regressor(q, dq, v, dv, W);
+      ref.regressor(q, dq, v, dv, Wr);
+      // Relative to each quantity's largest entry: two exact methods, rounding of O(n) sums.
+      const double eG = (G - Gr).cwiseAbs().maxCoeff() / std::max(Gr.cwiseAbs().maxCoeff(), 1e-300);
+      const double e = std::max({max_abs(M - Mr) / max_abs(Mr), max_abs(C - Cr) / max_abs(Cr),
+                                 eG, max_abs(W - Wr) / max_abs(Wr)});
+      worst = std::max(worst, e);
+      BOOST_CHECK_MESSAGE(e <= 1e-12, spec.tip_link << " state " << s << ": " << e);
+    }
+    BOOST_TEST_MESSAGE(spec.tip_link << ": recursive vs energy-based, worst relative " << worst);
+  }
+}
+
+// Base parameters: W_b theta_b = W_s theta_s at states the reduction never saw, for a random
+// standard vector (not only the arm's own); W_b of full column rank on those states; and the
+// planar arm's set equal to its closed form (Khalil and Dombre, planar 2R in a vertical plane:
+// ZZ1R = ZZ1 + m2 l1^2, MX1R = MX1 + m2 l1, MY1, ZZ2, MX2, MY2).
+BOOST_AUTO_TEST_CASE(base_parameters_reproduce_the_standard_regressor) {
+  for (const Arm* a : {&kPlanar, &kArm3, &kPuma}) {
+    const SerialChain arm = make_chain(*a);
+    const int n = arm.dof(), m = arm.num_params(), ms = 10 * n;
+    const ilc::BaseParameters& b = arm.base();
+    BOOST_REQUIRE_EQUAL(b.size(), m);
+    std::mt19937_64 gen(5);
+    const Vec theta_s = random_vec(gen, ms, -1, 1), theta_b = b.to_base(theta_s);
+    const int states = 200;
+    Mat Wb(n, m), Ws(n, ms), stack(states * n, m);
+    double worst = 0.0;
+    for (int s = 0; s < states; ++s) {
+      const Vec q = random_q(gen, arm), dq = random_vec(gen, n, -2, 2);
+      const Vec v = random_vec(gen, n, -2, 2), dv = random_vec(gen, n, -5, 5);
+      arm.regressor(q, dq, v, dv, Wb);
+      arm.standard_regressor(q, dq, v, dv, Ws);
+      const Vec ys = Ws * theta_s;
+      const double e = (Wb * theta_b - ys).norm() / (Ws.cwiseAbs() * theta_s.cwiseAbs()).norm();
+      worst = std::max(worst, e);
+      // 1e-10: an identity up to the rounding of K (a least-squares solve, about 1e-14).
+      BOOST_CHECK_MESSAGE(e <= 1e-10, a->file << " state " << s << ": base vs standard " << e);
+      stack.middleRows(s * n, n) = Wb;
+    }
+    // Columns scaled to unit norm: a base set has no direction the data cannot see.
+    for (int c = 0; c < m; ++c) stack.col(c).normalize();
+    const Eigen::JacobiSVD<Mat> svd(stack);
+    const double cond = svd.singularValues()[0] / svd.singularValues()[m - 1];
+    BOOST_CHECK_MESSAGE(cond < 1e6, a->file << ": base regressor condition " << cond);
+    BOOST_TEST_MESSAGE(a->file << ": " << m << " base of " << ms << " standard parameters; worst "
+                               << "relative mismatch " << worst << "; scaled condition " << cond
+                               << "; greedy residuals: smallest kept " << b.smallest_kept_residual
+                               << ", largest dropped " << b.largest_dropped_residual);
+  }
+  // The planar arm's closed form, with point masses m1 = m2 = 0.5 at r1 = 1, r2 = 0.8.
+  const SerialChain arm = make_chain(kPlanar);
+  const std::vector<std::string> names = arm.parameter_names();
+  const Vec th = arm.theta();
+  auto value = [&](const std::string& name) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == name) return th[static_cast<Eigen::Index>(i)];
+    BOOST_ERROR("no base parameter " << name);
+    return 1e300;
+  };
+  BOOST_REQUIRE_EQUAL(arm.num_params(), 6);
+  constexpr double kTol = 1e-12;  // K from a least-squares solve: rounding only
+  ILC_CHECK_ABS("ZZ1R", value("link1.Izz"), (0.5 + 0.5) * 1.0, kTol);  // (48)'s theta1
+  ILC_CHECK_ABS("MX1R", value("link1.mcx"), (0.5 + 0.5) * 1.0, kTol);
+  ILC_CHECK_ABS("MY1", value("link1.mcy"), 0.0, kTol);
+  ILC_CHECK_ABS("ZZ2", value("link2.Izz"), 0.5 * 0.8 * 0.8, kTol);     // (48)'s theta2
+  ILC_CHECK_ABS("MX2", value("link2.mcx"), 0.5 * 0.8, kTol);           // (48)'s theta3 / r1
+  ILC_CHECK_ABS("MY2", value("link2.mcy"), 0.0, kTol);
+}
+
+// The regressor partials against central differences of y = W(q, dq, v, dv) theta.
+BOOST_AUTO_TEST_CASE(regressor_partials_match_finite_differences) {
+  for (const Arm* a : {&kArm3, &kPuma}) {
+    const SerialChain arm = make_chain(*a);
+    const int n = arm.dof(), m = arm.num_params();
+    std::mt19937_64 gen(17);
+    Mat Yq(n, n), Ydq(n, n), Yv(n, n), Ydv(n, n), W(n, m);
+    const double h = 1e-6;
+    for (int s = 0; s < 10; ++s) {
+      const Vec th = arm.theta() + 0.1 * random_vec(gen, m, -1, 1);
+      const Vec x[4] = {random_q(gen, arm), random_vec(gen, n, -2, 2), random_vec(gen, n, -2, 2),
+                        random_vec(gen, n, -5, 5)};
+      arm.regressor_partials(x[0], x[1], x[2], x[3], th, Yq, Ydq, Yv, Ydv);
+      const Mat* got[4] = {&Yq, &Ydq, &Yv, &Ydv};
+      for (int g = 0; g < 4; ++g)
+        for (int k = 0; k < n; ++k) {
+          Vec xp[4] = {x[0], x[1], x[2], x[3]}, xm[4] = {x[0], x[1], x[2], x[3]};
+          xp[g][k] += h;
+          xm[g][k] -= h;
+          arm.regressor(xp[0], xp[1], xp[2], xp[3], W);
+          const Vec yp = W * th;
+          arm.regressor(xm[0], xm[1], xm[2], xm[3], W);
+          const Vec fd = (yp - W * th) / (2.0 * h);
+          // Central difference at h = 1e-6: truncation ~1e-12 |y'''|, rounding ~1e-10 |y|.
+          for (int i = 0; i < n; ++i)
+            ILC_CHECK_MIXED(a->file << " state " << s << " block " << g << " (" << i << "," << k
+                                    << ")", (*got[g])(i, k), fd[i], 1e-6);
+        }
+    }
+  }
+}
+
+
 BOOST_AUTO_TEST_CASE(mass_dot_is_the_derivative_of_M_along_dq) {
-  for (const Arm* a : {&kPlanar, &kArm3}) {
+  for (const Arm* a : {&kPlanar, &kArm3, &kPuma}) {
     const SerialChain arm = make_chain(*a);
     const int n = arm.dof();
     std::mt19937_64 gen(7);
@@ -268,7 +404,7 @@ BOOST_AUTO_TEST_CASE(mass_dot_is_the_derivative_of_M_along_dq) {
 }
 
 BOOST_AUTO_TEST_CASE(agrees_with_orocos_kdl) {
-  for (const Arm* a : {&kPlanar, &kArm3}) {
+  for (const Arm* a : {&kPlanar, &kArm3, &kPuma}) {
     KDL::Tree tree;
     BOOST_REQUIRE(kdl_parser::treeFromFile(a->file, tree));
     check_against_kdl(make_chain(*a), tree, a->base, a->tip, 11);

@@ -23,7 +23,7 @@ ClosedLoop::ClosedLoop(std::shared_ptr<const Manipulator> model, Scheme scheme,
     v->setZero(n_);
   for (Vec* v : {&p_.theta_prev, &p_.thetahat, &p_.theta}) v->setZero(m_);
   p_.M.setZero(n_, n_);
-  p_.C.setZero(n_, n_);
+  p_.cdq.setZero(n_);
   p_.W.setZero(n_, m_);
 }
 
@@ -89,7 +89,7 @@ void ClosedLoop::evaluate(double t, const double* x) {
   } else {
     reference_velocity(p.dqr, p.ddqr, p.z, p.dz, g.alpha, p.v, p.dv);  // (11)
   }
-  model_->dynamics(p.q, p.dq, p.v, p.dv, p.M, p.C, p.G, p.W);  // M, C, G of (1); W_k of (15)
+  model_->dynamics(p.q, p.dq, p.v, p.dv, p.M, p.cdq, p.G, p.W);  // M, C q', G of (1); W_k of (15)
   parameter_update(p.theta_prev, p.W, p.s_phi, g.gamma1, g.thetabar, p.thetahat, p.theta);  // (18)
   disturbance_update(p.d_prev, p.s_phi, g.gamma2, g.dbar, p.dstar, p.dhat);                 // (19)
   // (17): the saturated theta_k by default (NOTES.md section 3); thetahat_k if asked.
@@ -97,8 +97,7 @@ void ClosedLoop::evaluate(double t, const double* x) {
               p.sat_s, g.mu, p.tau);
 
   // (1): q'' = M^{-1} (tau + d - C q' - G)
-  rhs_acc_ = p.tau + p.dist - p.G;
-  rhs_acc_.noalias() -= p.C.lazyProduct(p.dq);
+  rhs_acc_ = p.tau + p.dist - p.G - p.cdq;
   llt_.compute(p.M);
   p.ddq = llt_.solve(rhs_acc_);
   cached_ = true;

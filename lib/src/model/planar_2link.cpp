@@ -118,11 +118,18 @@ void Planar2Link::regressor(const Vec& q, const Vec& dq, const Vec& v, const Vec
   regressor(trig(q), dq, v, dv, W);
 }
 
+std::vector<std::string> Planar2Link::parameter_names() const {
+  return {"(m1+m2) r1^2", "m2 r2^2", "m2 r1 r2"};
+}
+
 void Planar2Link::dynamics(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv, Mat& M,
-                           Mat& C, Vec& G, Mat& W) const {
+                           Vec& cdq, Vec& G, Mat& W) const {
   const Trig tr = trig(q);
   mass(tr, M);
-  coriolis(tr, dq, C);
+  // C q' with C of (43)-(44), in the order of the matrix product.
+  const double h = th3_ * tr.s2;
+  cdq[0] = (-h * dq[1]) * dq[0] + (-h * (dq[0] + dq[1])) * dq[1];
+  cdq[1] = (h * dq[0]) * dq[0];
   gravity(tr, G);
   regressor(tr, dq, v, dv, W);
 }

@@ -1,197 +1,205 @@
 #include "ilc/model/serial_chain.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <utility>
 
-#include <Eigen/Geometry>
 #include <unsupported/Eigen/AutoDiff>
 
-#include "ilc/core/types.hpp"
+#include "spatial.hpp"
 
 namespace ilc {
 
 namespace {
 
+using namespace spatial;
 constexpr int N = SerialChain::kMaxDof;
+constexpr int P = SerialChain::kParamsPerLink;
+using Joints = std::array<SerialChain::Joint, N>;
+using Links = std::array<SerialChain::LinkParams, N>;
 // Forward derivatives with respect to q: up to N directions, on the stack.
 using AD = Eigen::AutoDiffScalar<Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N, 1>>;
-template <class S>
-using V3 = Eigen::Matrix<S, 3, 1>;
-template <class S>
-using M3 = Eigen::Matrix<S, 3, 3>;
-template <class S>
-using MatN = Eigen::Matrix<S, Eigen::Dynamic, Eigen::Dynamic, 0, N, N>;
-template <class S>
-using J3 = Eigen::Matrix<S, 3, Eigen::Dynamic, 0, 3, N>;
-
-// d x / d q_k; a constant carries no derivative vector at all.
-double deriv(const AD& x, int k) {
-  return x.derivatives().size() > 0 ? x.derivatives()[k] : 0.0;
-}
+// The standard regressor of up to N joints, on the stack (20 KB at N = 16).
+using WStd = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N, (P + 1) * N>;
 
 template <class S>
-struct Kinematics {
-  std::array<M3<S>, N> R;  // link i frame orientation in the base frame
-  std::array<V3<S>, N> p;  // link i frame origin in the base frame (on joint i's axis)
-  std::array<V3<S>, N> z;  // joint i axis in the base frame
-};
-
-template <class S>
-M3<S> skew(const V3<S>& a) {
-  M3<S> K;
-  K << S(0.0), -a[2], a[1], a[2], S(0.0), -a[0], -a[1], a[0], S(0.0);
-  return K;
-}
+using Frames = std::array<Xform<S>, N>;
 
 // Rodrigues: Rot(a, q) = 1 + sin q [a]x + (1 - cos q) [a]x^2, a a unit vector.
 template <class S>
 M3<S> axis_rotation(const Eigen::Vector3d& a, const S& q) {
   using std::cos;
   using std::sin;
-  const M3<S> K = skew<S>(a.cast<S>());
+  const M3<S> K = skew(a).cast<S>();
   return M3<S>::Identity() + sin(q) * K + (S(1.0) - cos(q)) * (K * K);
 }
 
-// Forward kinematics: T_i = T_(i-1) T_origin,i Motion_i(q_i), Motion = Rot(axis, q) or
-// Trans(axis q); joint i's axis in the base frame z_i = R_(i-1) R_origin,i axis_i.
+// Link i's transform from its parent's frame at q_i. URDF: the child frame is the joint frame
+// moved by the joint, R_pi = R_origin Rot(axis, q) (revolute) or R_origin with the origin moved
+// by axis q (prismatic); E = R_pi^T.
 template <class S>
-void forward_kinematics(const std::array<SerialChain::Joint, N>& joints, int n, const S* q,
-                        Kinematics<S>& k) {
-  M3<S> R_prev = M3<S>::Identity();
-  V3<S> p_prev = V3<S>::Zero();
+void link_frames(const Joints& joints, int n, const S* q, Frames<S>& X) {
   for (int i = 0; i < n; ++i) {
     const SerialChain::Joint& j = joints[i];
-    const M3<S> R_o = R_prev * j.origin_R.cast<S>();
-    const V3<S> p_o = R_prev * j.origin_p.cast<S>() + p_prev;
-    k.z[i] = R_o * j.axis.cast<S>();
     if (j.revolute) {
-      k.R[i] = R_o * axis_rotation(j.axis, q[i]);
-      k.p[i] = p_o;
+      X[i].E = (j.origin_R.cast<S>() * axis_rotation(j.axis, q[i])).transpose();
+      X[i].r = j.origin_p.cast<S>();
     } else {
-      k.R[i] = R_o;
-      k.p[i] = p_o + k.z[i] * q[i];
-    }
-    R_prev = k.R[i];
-    p_prev = k.p[i];
-  }
-}
-
-// Link l's Jacobians in link-frame axes: origin velocity v = Jv q', angular velocity w = Jw q'.
-// Column j <= l: revolute  Jv_j = R_l^T (z_j x (p_l - p_j)), Jw_j = R_l^T z_j;
-//                prismatic Jv_j = R_l^T z_j,                 Jw_j = 0.
-template <class S>
-void link_jacobians(const std::array<SerialChain::Joint, N>& joints, const Kinematics<S>& k, int n,
-                    int l, J3<S>& Jv, J3<S>& Jw) {
-  Jv.setZero(3, n);
-  Jw.setZero(3, n);
-  const M3<S> Rt = k.R[l].transpose();
-  for (int j = 0; j <= l; ++j) {
-    if (joints[j].revolute) {
-      const V3<S> d = k.p[l] - k.p[j];
-      Jv.col(j) = Rt * V3<S>(k.z[j].cross(d));
-      Jw.col(j) = Rt * k.z[j];
-    } else {
-      Jv.col(j) = Rt * k.z[j];
+      X[i].E = j.origin_R.transpose().cast<S>();
+      X[i].r = j.origin_p.cast<S>() + j.origin_R.cast<S>() * j.axis.cast<S>() * q[i];
     }
   }
 }
 
-// Link l's share of M (its kinetic energy T = 1/2 q'^T M_l q') in the standard parameters:
-//   T = 1/2 m v.v + v.(w x h) + 1/2 w^T I_o w  with v = Jv q', w = Jw q'  gives
-//   M_l = m Jv^T Jv + Jw^T [h]x Jv - Jv^T [h]x Jw + Jw^T I_o Jw,  entry by entry
-//   M_l(i,j) = m Jv_i.Jv_j + Jw_i.(h x Jv_j) - Jv_i.(h x Jw_j) + Jw_i.(I_o Jw_j).
+// The joint's motion subspace S_i in its link's coordinates times a rate: [a x; 0] or [0; a x].
 template <class S>
-void add_link_mass(const J3<S>& Jv, const J3<S>& Jw, int n, double m, const Eigen::Vector3d& h,
-                   const Eigen::Matrix3d& I, MatN<S>& M) {
-  const V3<S> hs = h.cast<S>();
-  const M3<S> Is = I.cast<S>();
+V6<S> joint_motion(const SerialChain::Joint& j, const S& x) {
+  V6<S> m = V6<S>::Zero();
+  if (j.revolute)
+    m.template head<3>() = j.axis.cast<S>() * x;
+  else
+    m.template tail<3>() = j.axis.cast<S>() * x;
+  return m;
+}
+
+// S_i^T f: the joint's share of a force in its link's coordinates.
+template <class S, class F>
+S joint_force(const SerialChain::Joint& j, const F& f) {
+  return j.revolute ? S(j.axis.cast<S>().dot(f.template head<3>()))
+                    : S(j.axis.cast<S>().dot(f.template tail<3>()));
+}
+
+// The modified Newton-Euler forward pass (see the header): per link V = J q', U = J v and
+// A = J v' + Jdot v - g (in link coordinates; the base accelerates by -g when `g` is given).
+// Jdot v follows from d/dt X_i = -(S_i q_i') x X_i: A_i = X_i A_p + S_i v_i' + U_i x S_i q_i'.
+template <class S>
+struct Motion {
+  std::array<V6<S>, N> V, U, A;
+};
+
+template <class S>
+void forward_pass(const Joints& joints, const Frames<S>& X, int n, const S* dq, const S* v,
+                  const S* dv, const Eigen::Vector3d* g, Motion<S>& mo) {
+  V6<S> Vp = V6<S>::Zero(), Up = V6<S>::Zero(), Ap = V6<S>::Zero();
+  if (g) Ap.template tail<3>() = -g->cast<S>();
   for (int i = 0; i < n; ++i) {
-    const V3<S> vi = Jv.col(i), wi = Jw.col(i);
-    for (int j = 0; j <= i; ++j) {
-      const V3<S> vj = Jv.col(j), wj = Jw.col(j);
-      const S e = m * vi.dot(vj) + wi.dot(hs.cross(vj)) - vi.dot(hs.cross(wj)) +
-                  wi.dot(Is * wj);
-      M(i, j) += e;
-      if (j != i) M(j, i) += e;
+    const SerialChain::Joint& j = joints[i];
+    mo.V[i] = motion(X[i], Vp) + joint_motion(j, dq[i]);
+    mo.U[i] = motion(X[i], Up) + joint_motion(j, v[i]);
+    mo.A[i] = motion(X[i], Ap) + joint_motion(j, dv[i]) + cross_motion(mo.U[i], joint_motion(j, dq[i]));
+    Vp = mo.V[i];
+    Up = mo.U[i];
+    Ap = mo.A[i];
+  }
+}
+
+// tau = M(q) v' + C(q, q') v (+ G(q) with g) for the inertias `links`: the forward pass, each
+// link's force f_i = I (A + 1/2 V x U) + 1/2 (V x* I U + U x* I V), summed from the tip.
+template <class S>
+void newton_euler(const Joints& joints, const Links& links, const Frames<S>& X, int n,
+                  const S* dq, const S* v, const S* dv, const Eigen::Vector3d* g, S* tau) {
+  Motion<S> mo;
+  forward_pass(joints, X, n, dq, v, dv, g, mo);
+  V6<S> F = V6<S>::Zero();
+  for (int i = n - 1; i >= 0; --i) {
+    const auto& I = links[i];
+    const V6<S>& V = mo.V[i];
+    const V6<S>& U = mo.U[i];
+    const V6<S> f = apply(I, V6<S>(mo.A[i] + 0.5 * cross_motion(V, U))) +
+                    0.5 * (cross_force(V, apply(I, U)) + cross_force(U, apply(I, V)));
+    if (i < n - 1) F = force_to_parent(X[i + 1], F);
+    F += f;
+    tau[i] = joint_force<S>(joints[i], F);
+  }
+}
+
+// The standard regressor (n x 10 n): link i's force is Y_i pi_i with
+//   Y_i = Y(A + 1/2 V x U) + 1/2 (V x* Y(U) + U x* Y(V))     (Y of spatial.hpp, column-wise x*),
+// and W(j, link i) = (X_i..X_(j+1) S_j)^T Y_i for j <= i (zero for j > i): joint j's axis
+// carried out to link i rather than the 6 x 10 Y_i carried in, the cheaper way round.
+template <class S, class Out>
+void standard_regressor_into(const Joints& joints, const Frames<S>& X, int n, const S* dq,
+                             const S* v, const S* dv, const Eigen::Vector3d& g, Out& W) {
+  Motion<S> mo;
+  forward_pass(joints, X, n, dq, v, dv, &g, mo);
+  std::array<Y6<S>, N> Y;
+  for (int i = 0; i < n; ++i) {
+    const V6<S>& V = mo.V[i];
+    const V6<S>& U = mo.U[i];
+    Y[i] = inertia_regressor<S>(V6<S>(mo.A[i] + 0.5 * cross_motion(V, U)));
+    const Y6<S> YU = inertia_regressor<S>(U), YV = inertia_regressor<S>(V);
+    for (int c = 0; c < P; ++c)
+      Y[i].col(c) += 0.5 * (cross_force(V, YU.col(c)) + cross_force(U, YV.col(c)));
+  }
+  for (int j = 0; j < n; ++j) {
+    for (int i = 0; i < j; ++i)
+      for (int c = 0; c < P; ++c) W(j, P * i + c) = S(0.0);
+    V6<S> axis = joint_motion(joints[j], S(1.0));
+    for (int i = j; i < n; ++i) {
+      if (i > j) axis = motion(X[i], axis);
+      for (int c = 0; c < P; ++c) W(j, P * i + c) = axis.dot(Y[i].col(c));
     }
   }
 }
 
-// Link l's share of G = dU/dq, U = -g.(m p_l + R_l h) (potential energy in gravity g):
-//   G_k = -m g_l.Jv_k - h.(g_l x Jw_k),  g_l = R_l^T g in link-frame axes.
-template <class S>
-void add_link_gravity(const J3<S>& Jv, const J3<S>& Jw, const M3<S>& R, int n,
-                      const Eigen::Vector3d& g, double m, const Eigen::Vector3d& h, S* G) {
-  const V3<S> gl = R.transpose() * g.cast<S>();
-  const V3<S> hs = h.cast<S>();
-  for (int k = 0; k < n; ++k) {
-    const V3<S> vk = Jv.col(k), wk = Jw.col(k);
-    G[k] -= m * gl.dot(vk) + hs.dot(gl.cross(wk));
-  }
-}
-
-// M(q) = sum over links of M_l.
-template <class S>
-void mass_matrix(const std::array<SerialChain::Joint, N>& joints,
-                 const std::array<SerialChain::LinkParams, N>& params, int n,
-                 const Kinematics<S>& k, MatN<S>& M) {
-  M.setZero(n, n);
-  J3<S> Jv, Jw;
-  for (int l = 0; l < n; ++l) {
-    link_jacobians(joints, k, n, l, Jv, Jw);
-    add_link_mass(Jv, Jw, n, params[l].m, params[l].h, params[l].I, M);
-  }
-}
-
-// M with its derivatives dM_ij/dq_k (forward automatic differentiation, n directions).
-void mass_with_derivatives(const std::array<SerialChain::Joint, N>& joints,
-                           const std::array<SerialChain::LinkParams, N>& params, int n,
-                           const Vec& q, MatN<AD>& M) {
-  AD qa[N];
-  for (int i = 0; i < n; ++i) qa[i] = AD(q[i], n, i);
-  Kinematics<AD> k;
-  forward_kinematics(joints, n, qa, k);
-  mass_matrix(joints, params, n, k, M);
-}
-
-// Christoffel symbols of the first kind, Gamma_ijk = (dM_ij/dq_k + dM_ik/dq_j - dM_jk/dq_i) / 2,
-// and C_ij = sum_k Gamma_ijk q'_k: Mdot - 2C is skew (Property 1).
-double christoffel(const MatN<AD>& M, int i, int j, int k) {
-  return 0.5 * (deriv(M(i, j), k) + deriv(M(i, k), j) - deriv(M(j, k), i));
-}
-
-void coriolis_from(const MatN<AD>& M, int n, const Vec& dq, Mat& C) {
-  for (int i = 0; i < n; ++i)
-    for (int j = 0; j < n; ++j) {
-      double c = 0.0;
-      for (int k = 0; k < n; ++k) c += christoffel(M, i, j, k) * dq[k];
-      C(i, j) = c;
-    }
-}
-
-// (C(q, q') v)_i = sum_jk Gamma_ijk q'_k v_j.
-double coriolis_times(const MatN<AD>& M, int n, int i, const Vec& dq, const Vec& v) {
-  double y = 0.0;
+// The armature columns of the standard regressor, after the links' 10 n: W(j, 10 n + k) = v'_j
+// when j = k.
+template <class Out>
+void armature_columns(int n, const double* dv, Out& W) {
   for (int j = 0; j < n; ++j)
-    for (int k = 0; k < n; ++k) y += christoffel(M, i, j, k) * dq[k] * v[j];
-  return y;
+    for (int k = 0; k < n; ++k) W(j, P * n + k) = j == k ? dv[j] : 0.0;
 }
 
-// The unit parameter p (0..9, the standard order) of one link as (m, h, I_o).
-void unit_parameter(int p, double& m, Eigen::Vector3d& h, Eigen::Matrix3d& I) {
-  m = 0.0;
-  h.setZero();
-  I.setZero();
-  if (p == 0) {
-    m = 1.0;
-  } else if (p <= 3) {
-    h[p - 1] = 1.0;
-  } else {
-    static constexpr int rc[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};
-    const int r = rc[p - 4][0], c = rc[p - 4][1];
-    I(r, c) = I(c, r) = 1.0;
+// Composite-rigid-body algorithm: M(i, j) = S_j^T X..X Ic_i S_i, Ic_i the inertia of links
+// i..n-1 about link i's origin.
+void crba(const Joints& joints, const Links& links, const Frames<double>& X, int n, Mat& M) {
+  Links Ic = links;
+  for (int i = n - 1; i > 0; --i) add_to_parent(X[i], Ic[i], Ic[i - 1]);
+  for (int i = 0; i < n; ++i) {
+    V6<double> F = apply(Ic[i], joint_motion(joints[i], 1.0));
+    M(i, i) = joint_force<double>(joints[i], F);
+    for (int k = i; k > 0; --k) {
+      F = force_to_parent(X[k], F);
+      M(k - 1, i) = M(i, k - 1) = joint_force<double>(joints[k - 1], F);
+    }
   }
 }
+
+// C(q, q') column by column: C e_k is the Newton-Euler pass with v = e_k, v' = 0, no gravity.
+void coriolis_matrix(const Joints& joints, const Links& links, const Frames<double>& X, int n,
+                     const double* dq, Mat& C) {
+  double e[N] = {}, zero[N] = {}, col[N];
+  for (int k = 0; k < n; ++k) {
+    e[k] = 1.0;
+    newton_euler(joints, links, X, n, dq, e, zero, nullptr, col);
+    for (int i = 0; i < n; ++i) C(i, k) = col[i];
+    e[k] = 0.0;
+  }
+}
+
+// Links' inertias from a standard parameter vector (10 per link).
+Links links_from(const double* th, int n) {
+  Links L;
+  for (int i = 0; i < n; ++i) {
+    const Eigen::Map<const Eigen::Matrix<double, P, 1>> p(th + P * i);
+    L[i].m = p[0];
+    L[i].h = p.segment<3>(1);
+    L[i].I << p[4], p[5], p[6], p[5], p[7], p[8], p[6], p[8], p[9];
+  }
+  return L;
+}
+
+// A portable uniform draw in [lo, hi) (splitmix64), so the base set is the same on every
+// platform and standard library.
+double draw(std::uint64_t& s, double lo, double hi) {
+  std::uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
+  z ^= z >> 31;
+  return lo + (hi - lo) * static_cast<double>(z >> 11) * 0x1.0p-53;
+}
+
+const char* const kParamNames[P] = {"m", "mcx", "mcy", "mcz", "Ixx", "Ixy", "Ixz", "Iyy", "Iyz", "Izz"};
 
 }  // namespace
 
@@ -206,8 +214,8 @@ Eigen::Matrix<double, 10, 1> standard_parameters(const LinkSpec& link) {
   return th;
 }
 
-SerialChain::SerialChain(ChainSpec spec, std::string name)
-    : spec_(std::move(spec)), name_(std::move(name)), n_(spec_.dof()) {
+SerialChain::SerialChain(ChainSpec spec, std::string name, Parameters parameters)
+    : spec_(std::move(spec)), name_(std::move(name)), n_(spec_.dof()), parameters_(parameters) {
   if (n_ < 1 || n_ > kMaxDof)
     throw InputError("serial chain '" + name_ + "': " + std::to_string(n_) +
                      " joints, expected 1 to " + std::to_string(kMaxDof));
@@ -216,7 +224,15 @@ SerialChain::SerialChain(ChainSpec spec, std::string name)
                      " entries (one per joint), got " + std::to_string(spec_.links.size()));
   if (!spec_.gravity.allFinite())
     throw InputError("serial chain '" + name_ + "': gravity must be finite");
-  theta_.resize(kParamsPerLink * n_);
+  for (int i = 0; i < n_; ++i) {
+    const double a = spec_.joints[i].armature;
+    if (!(std::isfinite(a) && a >= 0.0))
+      throw InputError("serial chain '" + name_ + "': joint '" + spec_.joints[i].name +
+                       "' armature: must be finite and >= 0");
+    Ia_[i] = a;
+    armature_ = armature_ || a > 0.0;
+  }
+  theta_s_.resize(P * n_ + (armature_ ? n_ : 0));
   for (int i = 0; i < n_; ++i) {
     const JointSpec& js = spec_.joints[i];
     if (!(js.axis.norm() > 0.0) || !js.axis.allFinite())
@@ -226,13 +242,58 @@ SerialChain::SerialChain(ChainSpec spec, std::string name)
     check_inertia("serial chain '" + name_ + "': link '" + ls.name + "'", ls.mass, ls.inertia);
     joints_[i] = Joint{js.origin_rotation, js.origin_translation, js.axis.normalized(),
                        js.type == JointType::revolute};
-    const Eigen::Matrix<double, 10, 1> th = standard_parameters(ls);
-    theta_.segment<10>(kParamsPerLink * i) = th;
-    LinkParams& lp = params_[i];
-    lp.m = th[0];
-    lp.h = th.segment<3>(1);
-    lp.I << th[4], th[5], th[6], th[5], th[7], th[8], th[6], th[8], th[9];
+    theta_s_.segment<P>(P * i) = standard_parameters(ls);
   }
+  for (int i = 0; armature_ && i < n_; ++i) theta_s_[P * n_ + i] = Ia_[i];
+  inertia_ = links_from(theta_s_.data(), n_);
+
+  // The base set from regressor rows at random states of a fixed seed: positions across the
+  // joint range (or +-pi, +-0.5 m without limits), rates uniform in +-1.
+  const int states = 40 + 3 * P;
+  const int ms = static_cast<int>(theta_s_.size());
+  Mat Y(states * n_, ms), W(n_, ms);
+  std::uint64_t seed = 0x5EED0BA5E;
+  Vec q(n_), dq(n_), v(n_), dv(n_);
+  for (int s = 0; s < states; ++s) {
+    for (int i = 0; i < n_; ++i) {
+      const JointSpec& js = spec_.joints[i];
+      const double wide = js.type == JointType::revolute ? M_PI : 0.5;
+      const double lo = std::isfinite(js.lower) ? js.lower : -wide;
+      const double hi = std::isfinite(js.upper) ? js.upper : wide;
+      q[i] = draw(seed, lo, hi);
+      dq[i] = draw(seed, -1.0, 1.0);
+      v[i] = draw(seed, -1.0, 1.0);
+      dv[i] = draw(seed, -1.0, 1.0);
+    }
+    standard_regressor(q, dq, v, dv, W);
+    Y.middleRows(s * n_, n_) = W;
+  }
+  // Base to tip; within a link Izz, Ixx, Ixy, Ixz, Iyz, mcx, mcy, then Iyy and mcz; then the
+  // armatures; masses last (see the header).
+  std::vector<int> order;
+  static constexpr int kWithin[] = {9, 4, 5, 6, 8, 1, 2, 7, 3};
+  for (int i = 0; i < n_; ++i)
+    for (int c : kWithin) order.push_back(P * i + c);
+  for (int i = 0; armature_ && i < n_; ++i) order.push_back(P * n_ + i);
+  for (int i = 0; i < n_; ++i) order.push_back(P * i);
+  base_ = base_parameters(Y, order);
+  theta_ = parameters_ == Parameters::kBase ? base_.to_base(theta_s_) : theta_s_;
+}
+
+std::vector<std::string> SerialChain::standard_names() const {
+  std::vector<std::string> v;
+  for (int i = 0; i < n_; ++i)
+    for (int c = 0; c < P; ++c) v.push_back(spec_.links[i].name + "." + kParamNames[c]);
+  for (int i = 0; armature_ && i < n_; ++i) v.push_back(spec_.joints[i].name + ".Ia");
+  return v;
+}
+
+std::vector<std::string> SerialChain::parameter_names() const {
+  const std::vector<std::string> s = standard_names();
+  if (parameters_ == Parameters::kStandard) return s;
+  std::vector<std::string> v;
+  for (int k : base_.kept) v.push_back(s[k]);
+  return v;
 }
 
 void SerialChain::link_pose(const Vec& q, int i, Eigen::Matrix3d& R, Eigen::Vector3d& p) const {
@@ -240,80 +301,113 @@ void SerialChain::link_pose(const Vec& q, int i, Eigen::Matrix3d& R, Eigen::Vect
   if (i < 0 || i >= n_)
     throw InputError("serial chain link index " + std::to_string(i) + ": expected 0 to " +
                      std::to_string(n_ - 1));
-  Kinematics<double> k;
-  forward_kinematics(joints_, n_, q.data(), k);
-  R = k.R[i];
-  p = k.p[i];
+  Frames<double> X;
+  link_frames(joints_, n_, q.data(), X);
+  R.setIdentity();
+  p.setZero();
+  for (int k = 0; k <= i; ++k) {  // base-frame pose: p += R r_k, R = R E_k^T
+    p += R * X[k].r;
+    R = R * X[k].E.transpose();
+  }
 }
 
 void SerialChain::mass(const Vec& q, Mat& M) const {
-  Kinematics<double> k;
-  forward_kinematics(joints_, n_, q.data(), k);
-  MatN<double> Ms;
-  mass_matrix(joints_, params_, n_, k, Ms);
-  M = Ms;
+  Frames<double> X;
+  link_frames(joints_, n_, q.data(), X);
+  crba(joints_, inertia_, X, n_, M);
+  for (int i = 0; i < n_; ++i) M(i, i) += Ia_[i];
 }
 
-// Mdot_ij = sum_k dM_ij/dq_k q'_k.
+// Property 1 with the Christoffel form: Mdot - 2C skew and Mdot symmetric give Mdot = C + C^T.
 void SerialChain::mass_dot(const Vec& q, const Vec& dq, Mat& Mdot) const {
-  MatN<AD> M;
-  mass_with_derivatives(joints_, params_, n_, q, M);
+  Frames<double> X;
+  link_frames(joints_, n_, q.data(), X);
+  coriolis_matrix(joints_, inertia_, X, n_, dq.data(), Mdot);
   for (int i = 0; i < n_; ++i)
-    for (int j = 0; j < n_; ++j) {
-      double s = 0.0;
-      for (int k = 0; k < n_; ++k) s += deriv(M(i, j), k) * dq[k];
-      Mdot(i, j) = s;
-    }
+    for (int j = 0; j <= i; ++j) Mdot(i, j) = Mdot(j, i) = Mdot(i, j) + Mdot(j, i);
 }
 
 void SerialChain::coriolis(const Vec& q, const Vec& dq, Mat& C) const {
-  MatN<AD> M;
-  mass_with_derivatives(joints_, params_, n_, q, M);
-  coriolis_from(M, n_, dq, C);
+  Frames<double> X;
+  link_frames(joints_, n_, q.data(), X);
+  coriolis_matrix(joints_, inertia_, X, n_, dq.data(), C);
 }
 
 void SerialChain::gravity(const Vec& q, Vec& G) const {
-  Kinematics<double> k;
-  forward_kinematics(joints_, n_, q.data(), k);
-  double g[N] = {};
-  J3<double> Jv, Jw;
-  for (int l = 0; l < n_; ++l) {
-    link_jacobians(joints_, k, n_, l, Jv, Jw);
-    add_link_gravity(Jv, Jw, k.R[l], n_, spec_.gravity, params_[l].m, params_[l].h, g);
-  }
-  for (int i = 0; i < n_; ++i) G[i] = g[i];
+  Frames<double> X;
+  link_frames(joints_, n_, q.data(), X);
+  const double zero[N] = {};
+  newton_euler(joints_, inertia_, X, n_, zero, zero, zero, &spec_.gravity, G.data());
 }
 
-// Property 2 column by column: M, C and G are linear in theta, so column (l, p) of W is
-// M_lp v' + C_lp v + G_lp with theta the unit vector of parameter p of link l.
+void SerialChain::standard_regressor(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
+                                     Mat& W) const {
+  Frames<double> X;
+  link_frames(joints_, n_, q.data(), X);
+  standard_regressor_into(joints_, X, n_, dq.data(), v.data(), dv.data(), spec_.gravity, W);
+  if (armature_) armature_columns(n_, dv.data(), W);
+}
+
 void SerialChain::regressor(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
                             Mat& W) const {
-  AD qa[N];
-  for (int i = 0; i < n_; ++i) qa[i] = AD(q[i], n_, i);
-  Kinematics<AD> k;
-  forward_kinematics(joints_, n_, qa, k);
-  J3<AD> Jv, Jw;
-  MatN<AD> E;
-  for (int l = 0; l < n_; ++l) {
-    link_jacobians(joints_, k, n_, l, Jv, Jw);
-    for (int p = 0; p < kParamsPerLink; ++p) {
-      double m;
-      Eigen::Vector3d h;
-      Eigen::Matrix3d I;
-      unit_parameter(p, m, h, I);
-      E.setZero(n_, n_);
-      add_link_mass(Jv, Jw, n_, m, h, I, E);
-      AD g[N];
-      for (int i = 0; i < n_; ++i) g[i] = AD(0.0);
-      add_link_gravity(Jv, Jw, k.R[l], n_, spec_.gravity, m, h, g);
-      const int col = kParamsPerLink * l + p;
-      for (int i = 0; i < n_; ++i) {
-        double y = g[i].value() + coriolis_times(E, n_, i, dq, v);
-        for (int j = 0; j < n_; ++j) y += E(i, j).value() * dv[j];
-        W(i, col) = y;
-      }
-    }
+  if (parameters_ == Parameters::kStandard) return standard_regressor(q, dq, v, dv, W);
+  Frames<double> X;
+  link_frames(joints_, n_, q.data(), X);
+  WStd Ws(n_, theta_s_.size());
+  standard_regressor_into(joints_, X, n_, dq.data(), v.data(), dv.data(), spec_.gravity, Ws);
+  if (armature_) armature_columns(n_, dv.data(), Ws);
+  for (int b = 0; b < base_.size(); ++b) W.col(b) = Ws.col(base_.kept[b]);
+}
+
+void SerialChain::dynamics(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv, Mat& M,
+                           Vec& cdq, Vec& G, Mat& W) const {
+  Frames<double> X;
+  link_frames(joints_, n_, q.data(), X);
+  crba(joints_, inertia_, X, n_, M);
+  for (int i = 0; i < n_; ++i) M(i, i) += Ia_[i];
+  const double zero[N] = {};
+  newton_euler(joints_, inertia_, X, n_, dq.data(), dq.data(), zero, nullptr, cdq.data());
+  newton_euler(joints_, inertia_, X, n_, zero, zero, zero, &spec_.gravity, G.data());
+  if (parameters_ == Parameters::kStandard) {
+    standard_regressor_into(joints_, X, n_, dq.data(), v.data(), dv.data(), spec_.gravity, W);
+    if (armature_) armature_columns(n_, dv.data(), W);
+    return;
   }
+  WStd Ws(n_, theta_s_.size());
+  standard_regressor_into(joints_, X, n_, dq.data(), v.data(), dv.data(), spec_.gravity, Ws);
+  if (armature_) armature_columns(n_, dv.data(), Ws);
+  for (int b = 0; b < base_.size(); ++b) W.col(b) = Ws.col(base_.kept[b]);
+}
+
+void SerialChain::regressor_partials(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
+                                     const Vec& theta, Mat& Yq, Mat& Ydq, Mat& Yv,
+                                     Mat& Ydv) const {
+  check_size("serial chain theta", theta.size(), num_params());
+  double th[(P + 1) * N] = {};  // the standard vector with the same W theta, on the stack
+  if (parameters_ == Parameters::kBase)
+    for (int b = 0; b < base_.size(); ++b) th[base_.kept[b]] = theta[b];
+  else
+    for (int k = 0; k < theta.size(); ++k) th[k] = theta[k];
+  const Links L = links_from(th, n_);
+  Frames<double> X;
+  link_frames(joints_, n_, q.data(), X);
+  crba(joints_, L, X, n_, Ydv);                        // d/dv' (M v') = M
+  for (int i = 0; armature_ && i < n_; ++i) Ydv(i, i) += th[P * n_ + i];
+  coriolis_matrix(joints_, L, X, n_, dq.data(), Yv);   // d/dv (C(q, q') v) = C(q, q')
+  coriolis_matrix(joints_, L, X, n_, v.data(), Ydq);   // d/dq' (C(q, q') v) = C(q, v)
+  AD qa[N], dqa[N], va[N], dva[N], y[N];
+  for (int i = 0; i < n_; ++i) {
+    qa[i] = AD(q[i], n_, i);
+    dqa[i] = AD(dq[i]);
+    va[i] = AD(v[i]);
+    dva[i] = AD(dv[i]);
+  }
+  Frames<AD> Xa;
+  link_frames(joints_, n_, qa, Xa);
+  newton_euler(joints_, L, Xa, n_, dqa, va, dva, &spec_.gravity, y);
+  for (int i = 0; i < n_; ++i)
+    for (int k = 0; k < n_; ++k)
+      Yq(i, k) = y[i].derivatives().size() > 0 ? y[i].derivatives()[k] : 0.0;
 }
 
 std::vector<std::string> SerialChain::joint_names() const {

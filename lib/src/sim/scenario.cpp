@@ -138,6 +138,13 @@ void validate(const Scenario& s) {
   if (s.arm.type == "urdf") {
     if (!s.arm.chain) throw InputError("scenario: arm.file: the URDF chain was not loaded");
     for (int i = 0; i < 3; ++i) finite("arm.gravity[" + std::to_string(i) + "]", s.arm.gravity[i]);
+    if (s.arm.parameters != "base" && s.arm.parameters != "standard")
+      throw InputError("scenario: arm.parameters = " + s.arm.parameters + ": must be base or standard");
+    if (s.arm.armature.size() != 0) {
+      check_size("scenario: arm.armature", s.arm.armature.size(), s.arm.chain->dof());
+      for (Eigen::Index i = 0; i < s.arm.armature.size(); ++i)
+        non_negative("arm.armature[" + std::to_string(i) + "]", s.arm.armature[i]);
+    }
   } else if (s.arm.type == "planar_2link") {
     const auto& a = s.arm.planar_2link;
     positive("arm.m1", a.m1);
@@ -315,7 +322,12 @@ std::shared_ptr<const Manipulator> make_arm(const ArmSpec& spec) {
   if (spec.type == "urdf" && spec.chain) {
     ChainSpec c = *spec.chain;
     c.gravity = spec.gravity;
-    return std::make_shared<SerialChain>(std::move(c), "urdf:" + spec.tip_link);
+    for (Eigen::Index i = 0; i < spec.armature.size() && i < c.dof(); ++i)
+      c.joints[i].armature = spec.armature[i];
+    return std::make_shared<SerialChain>(std::move(c), "urdf:" + spec.tip_link,
+                                         spec.parameters == "standard"
+                                             ? SerialChain::Parameters::kStandard
+                                             : SerialChain::Parameters::kBase);
   }
   throw InputError("scenario: arm.type = " + spec.type + ": must be planar_2link or urdf (with its chain loaded)");
 }

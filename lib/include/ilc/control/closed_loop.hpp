@@ -64,7 +64,8 @@ struct ClosedLoopPoint {
   Vec theta_prev, d_prev;    // sat(thetahat_{k-1})(t), sat(d*_{k-1})(t)
   Vec thetahat, theta, dstar, dhat;
   Vec tau, dist;
-  Mat M, C, W;
+  Mat M, W;
+  Vec cdq;  // C(q, q') q'
   Vec G;
 };
 

@@ -18,6 +18,8 @@ class Manipulator {
   virtual int dof() const = 0;         // n
   virtual int num_params() const = 0;  // m, the length of theta in Property 2
   virtual Vec theta() const = 0;       // the true parameter vector (dim m)
+  // Names of theta's entries (default: theta1..thetam).
+  virtual std::vector<std::string> parameter_names() const;
   // Joint names, base to tip (default: q1..qn); a URDF arm gives its own.
   virtual std::vector<std::string> joint_names() const {
     std::vector<std::string> v;
@@ -39,15 +41,11 @@ class Manipulator {
   virtual void regressor_partials(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
                                   const Vec& theta, Mat& Yq, Mat& Ydq, Mat& Yv, Mat& Ydv) const;
 
-  // M, C, G and W(q, q', v, v') at one state in one call, so a model can share work between
-  // them (the integrator's right-hand side needs all four). The default calls the four above.
+  // M, the Coriolis vector cdq = C(q, q') q', G and W(q, q', v, v') at one state in one call,
+  // so a model can share work between them (the integrator's right-hand side needs all four).
+  // The default calls the methods above (C through a per-thread matrix, allocated once).
   virtual void dynamics(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv, Mat& M,
-                        Mat& C, Vec& G, Mat& W) const {
-    mass(q, M);
-    coriolis(q, dq, C);
-    gravity(q, G);
-    regressor(q, dq, v, dv, W);
-  }
+                        Vec& cdq, Vec& G, Mat& W) const;
 };
 
 }  // namespace ilc

@@ -30,8 +30,9 @@ class Planar2Link final : public Manipulator {
   void gravity(const Vec& q, Vec& G) const override;
   void regressor(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
                  Mat& W) const override;
-  void dynamics(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv, Mat& M, Mat& C,
+  void dynamics(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv, Mat& M, Vec& cdq,
                 Vec& G, Mat& W) const override;
+  std::vector<std::string> parameter_names() const override;
   // By forward automatic differentiation (Eigen's AutoDiffScalar) of the regressor (48).
   void regressor_partials(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
                           const Vec& theta, Mat& Yq, Mat& Ydq, Mat& Yv, Mat& Ydv) const override;

@@ -1,31 +1,39 @@
 // General serial-chain dynamics M(q) q'' + C(q, q') q' + G(q) = tau for a chain of revolute and
-// prismatic joints (a ChainSpec, e.g. from load_urdf_chain).
+// prismatic joints (a ChainSpec, e.g. from load_urdf_chain), by recursive spatial-vector
+// algorithms in the link frames (Featherstone 2008):
+//   M     composite-rigid-body algorithm, O(n^2);
+//   G     Newton-Euler with the base accelerating against gravity, O(n);
+//   C     the Christoffel form (so Property 1 holds), column k from a modified Newton-Euler pass
+//         with v = e_k (below), O(n^2); mass_dot = C + C^T, which Property 1 implies;
+//   W     the Slotine-Li regressor of M v' + C(q, q') v + G, O(n^2) (the size of W itself).
+// The modified Newton-Euler pass (Niemeyer and Slotine 1991, in the Christoffel-consistent form
+// of Echeandia and Wensing 2021) carries two velocities per link, V_i = J_i q' and U_i = J_i v,
+// and the acceleration A_i = J_i v' + Jdot_i v (plus the base's -g); link i then exerts
+//   f_i = I_i (A_i + 1/2 V_i x U_i) + 1/2 (V_i x* I_i U_i + U_i x* I_i V_i),
+// which is linear in the link's ten parameters, so its regressor follows column by column.
 //
-// Method (exact, not yet fast): forward kinematics gives each link's frame; the link's Jacobians
-// (origin velocity and angular velocity, in link-frame axes) give its energy in the standard
-// inertial parameters, so M is a sum of Jacobian products (O(n^3) per call) and G the gradient of
-// the potential energy. C is the Christoffel form computed from dM/dq obtained by forward
-// automatic differentiation (Eigen's AutoDiffScalar) of the same M, so Property 1
-// x^T (Mdot - 2C) x = 0 holds to rounding. The regressor is built column by column from the same
-// functions with unit parameter vectors (W column p = M_p v' + C_p v + G_p, all linear in theta):
-// O(n^5) per call; an O(n) recursive regressor is a later step.
-//
-// Standard parameters: ten per link, link after link, in the order
+// Parameters. Standard: ten per link, link after link, in the order
 //   [m, m c_x, m c_y, m c_z, I_xx, I_xy, I_xz, I_yy, I_yz, I_zz]
 // with c the centre of mass and I the inertia about the LINK FRAME ORIGIN, both in link-frame
 // axes: I_o = I_c + m (c^T c 1 - c c^T), I_c about the COM (ChainSpec's LinkSpec::inertia).
-// Friction (JointSpec::damping, friction) is not part of M, C, G or W.
+// Base (the default): the identifiable combinations found numerically (base_parameters.hpp) on
+// regressor rows at 40 + 3 m / n random states of a fixed seed. Columns are tried from the tip
+// link to the base, inertias and first moments before masses, so a link's mass is regrouped into
+// the parent's inertia and first moment as in the classical closed forms (Khalil and Dombre).
+// W theta and every figure of the dynamics are the same in both sets; num_params, theta, W and
+// parameter_names follow the chosen one. Friction (JointSpec::damping, friction) is not part of
+// M, C, G or W. Armature (JointSpec::armature, the reflected rotor inertia) adds diag(Ia) to M;
+// when any joint has one, the standard set gains one parameter per joint, "<joint>.Ia", after
+// the links' 10 n, with W column v'_j.
 //
-// No allocation in mass, mass_dot, coriolis, gravity or regressor: all work arrays are on the
-// stack with a compile-time maximum of kMaxDof joints (the autodiff work arrays of mass_dot,
-// coriolis and regressor take about 100 KB of stack: mind small thread stacks). The object is
-// immutable and safe to share between threads. C and W are slow for now (tens of microseconds
-// at 2-3 joints); the benchmark and the recursive regressor come with the next step.
+// No allocation in the dynamics: work arrays are on the stack with a compile-time maximum of
+// kMaxDof joints. The object is immutable and safe to share between threads.
 #pragma once
 
 #include <array>
 #include <vector>
 
+#include "ilc/model/base_parameters.hpp"
 #include "ilc/model/manipulator.hpp"
 #include "ilc/model/urdf_chain.hpp"
 
@@ -39,15 +47,19 @@ class SerialChain final : public Manipulator {
   static constexpr int kMaxDof = 16;
   static constexpr int kParamsPerLink = 10;
 
+  enum class Parameters { kBase, kStandard };
+
   // Throws InputError when the spec has no joint, more than kMaxDof joints, sizes that differ
   // between joints and links, a zero axis, or a link with an impossible mass or inertia.
-  explicit SerialChain(ChainSpec spec, std::string name = "serial_chain");
+  explicit SerialChain(ChainSpec spec, std::string name = "serial_chain",
+                       Parameters parameters = Parameters::kBase);
 
   std::string name() const override { return name_; }
   std::vector<std::string> joint_names() const override;
   int dof() const override { return n_; }
-  int num_params() const override { return kParamsPerLink * n_; }
-  Vec theta() const override { return theta_; }  // standard parameters, 10 n
+  int num_params() const override { return static_cast<int>(theta_.size()); }
+  Vec theta() const override { return theta_; }  // base or standard, as constructed
+  std::vector<std::string> parameter_names() const override;
 
   void mass(const Vec& q, Mat& M) const override;
   void mass_dot(const Vec& q, const Vec& dq, Mat& Mdot) const override;
@@ -55,7 +67,22 @@ class SerialChain final : public Manipulator {
   void gravity(const Vec& q, Vec& G) const override;
   void regressor(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
                  Mat& W) const override;
-  // regressor_partials: not yet provided (the default throws InputError naming the model).
+  void dynamics(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv, Mat& M, Vec& cdq,
+                Vec& G, Mat& W) const override;
+  // Exact: Ydv = M(q) and Yv = C(q, q'), Ydq = C(q, v) (C is bilinear and symmetric in its two
+  // velocity slots), Yq by forward automatic differentiation of the Newton-Euler pass; all with
+  // the inertias of `theta` (in the chain's parameter set).
+  void regressor_partials(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
+                          const Vec& theta, Mat& Yq, Mat& Ydq, Mat& Yv, Mat& Ydv) const override;
+
+  Parameters parameters() const { return parameters_; }
+  // The standard set (10 n, plus n armatures) whatever the chosen set: values, names "<link>.<m|mcx|..|Izz>", the
+  // regressor, and the reduction to the base set.
+  Vec standard_theta() const { return theta_s_; }
+  std::vector<std::string> standard_names() const;
+  void standard_regressor(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
+                          Mat& W) const;
+  const BaseParameters& base() const { return base_; }
 
   // The pose of link i's frame in the base frame at q: rotation R (3x3) and origin p (3).
   void link_pose(const Vec& q, int i, Eigen::Matrix3d& R, Eigen::Vector3d& p) const;
@@ -69,10 +96,10 @@ class SerialChain final : public Manipulator {
     Eigen::Vector3d axis;
     bool revolute;
   };
-  struct LinkParams {  // standard parameters of one link
-    double m;
-    Eigen::Vector3d h;  // m c
-    Eigen::Matrix3d I;  // about the link origin
+  struct LinkParams {  // one link's standard parameters as a spatial inertia about its origin
+    double m = 0.0;
+    Eigen::Vector3d h = Eigen::Vector3d::Zero();  // m c
+    Eigen::Matrix3d I = Eigen::Matrix3d::Zero();  // about the link origin
   };
 
  private:
@@ -80,8 +107,13 @@ class SerialChain final : public Manipulator {
   std::string name_;
   int n_;
   std::array<Joint, kMaxDof> joints_;
-  std::array<LinkParams, kMaxDof> params_;
-  Vec theta_;
+  Parameters parameters_;
+  std::array<LinkParams, kMaxDof> inertia_;        // the true links, for M, C and G
+  bool armature_ = false;                          // any joint with armature > 0
+  std::array<double, kMaxDof> Ia_{};               // per joint
+  Vec theta_s_;                                    // standard parameters, 10 n (+ n)
+  BaseParameters base_;
+  Vec theta_;                                      // in the chosen set
 };
 
 }  // namespace ilc

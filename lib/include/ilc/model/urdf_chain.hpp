@@ -27,6 +27,9 @@ struct JointSpec {
   double effort = kAbsent();    // |tau| limit, N m or N; NaN when absent
   double damping = 0.0;         // viscous friction, N m s/rad (URDF <dynamics damping>)
   double friction = 0.0;        // Coulomb friction, N m (URDF <dynamics friction>)
+  // Reflected rotor inertia on the joint side (kg m^2, or kg for a prismatic joint): adds to
+  // M(i, i). URDF has no element for it; a scenario's arm.armature sets it.
+  double armature = 0.0;
 
   static double kAbsent();      // quiet NaN
 };

@@ -31,6 +31,8 @@ struct ArmSpec {
   // scenario file when read from one), loaded once when the scenario is parsed.
   std::string urdf_file, base_link, tip_link;
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // m/s^2, in the base frame
+  std::string parameters = "base";           // the adaptive law's theta: base | standard
+  Vec armature;                              // reflected rotor inertia per joint; empty: none
   std::shared_ptr<const ChainSpec> chain;
 };
 
