@@ -7,12 +7,15 @@
 // the median of --run-reps runs, with the right-hand-side evaluations of one run.
 //   build/bench/bench_models [R=15] [--no-run] [--run-reps N=3] [SCENARIO.yaml ...]
 // Without a scenario: the embedded paper scenario and whichever of the example URDF scenarios
-// exist in the source tree (a missing one is noted on stderr).
+// exist in the source tree (a missing one is noted on stderr). Then, for how the cost grows with
+// the number of joints, the same figures (no run) for made-up chains of 2 to 16 revolute joints
+// with random geometry and inertias (seeded; the W target is for 7 joints).
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <Eigen/Geometry>
 #include <cstdlib>
 #include <exception>
 #include <fstream>
@@ -21,6 +24,7 @@
 #include <vector>
 
 #include "ilc/model/manipulator.hpp"
+#include "ilc/model/serial_chain.hpp"
 #include "ilc/sim/runner.hpp"
 #include "ilc/sim/scenario_yaml.hpp"
 
@@ -97,6 +101,33 @@ std::string cell(const Timing& t) {
   return b;
 }
 
+// A chain of n revolute joints: each origin a random offset (up to 0.3 m) and rotation, the
+// axis z; each link 1-5 kg with a random centre of mass and a valid random inertia.
+ChainSpec random_chain(int n, std::uint64_t seed) {
+  std::mt19937_64 gen(seed);
+  auto u = [&gen](double lo, double hi) { return lo + (hi - lo) * ((gen() >> 11) * 0x1.0p-53); };
+  ChainSpec c;
+  c.base_link = "base";
+  c.tip_link = "link" + std::to_string(n);
+  for (int i = 0; i < n; ++i) {
+    JointSpec j;
+    j.name = "joint" + std::to_string(i + 1);
+    j.origin_translation = {u(-0.3, 0.3), u(-0.3, 0.3), u(-0.3, 0.3)};
+    j.origin_rotation = (Eigen::AngleAxisd(u(-kPi, kPi), Eigen::Vector3d::UnitZ()) *
+                         Eigen::AngleAxisd(u(-kPi, kPi), Eigen::Vector3d::UnitY()) *
+                         Eigen::AngleAxisd(u(-kPi, kPi), Eigen::Vector3d::UnitX())).toRotationMatrix();
+    LinkSpec l;
+    l.name = "link" + std::to_string(i + 1);
+    l.mass = u(1.0, 5.0);
+    l.com = {u(-0.1, 0.1), u(-0.1, 0.1), u(-0.1, 0.1)};
+    const double a = u(0.01, 0.05), b = u(0.01, 0.05), d = u(std::abs(a - b) + 1e-3, a + b);
+    l.inertia = Eigen::Vector3d(a, b, d).asDiagonal();
+    c.joints.push_back(j);
+    c.links.push_back(l);
+  }
+  return c;
+}
+
 bool exists(const std::string& p) { return std::ifstream(p).good(); }
 
 struct Input {
@@ -149,6 +180,27 @@ int main(int argc, char** argv) {
               "|---|---|---|---|---|---|---|---|---|---|\n");
   std::fflush(stdout);
 
+  // The model figures of one arm as the first cells of a row.
+  const auto model_cells = [&](const Manipulator& arm) {
+    const int n = arm.dof(), m = arm.num_params();
+    const auto st = draw_states(n);
+    Mat M(n, n), C(n, n), W(n, m);
+    Vec G(n), cdq(n);
+    const Timing tM = time_op(st, R, [&](const State& x) { arm.mass(x.q, M); return M(n - 1, 0); });
+    const Timing tC = time_op(st, R, [&](const State& x) { arm.coriolis(x.q, x.dq, C); return C(n - 1, 0); });
+    const Timing tG = time_op(st, R, [&](const State& x) { arm.gravity(x.q, G); return G(0); });
+    const Timing tW = time_op(st, R, [&](const State& x) {
+      arm.regressor(x.q, x.dq, x.v, x.dv, W);
+      return W(n - 1, m - 1);
+    });
+    const Timing tD = time_op(st, R, [&](const State& x) {
+      arm.dynamics(x.q, x.dq, x.v, x.dv, M, cdq, G, W);
+      return M(n - 1, 0) + cdq(0) + G(0) + W(n - 1, m - 1);
+    });
+    return std::to_string(n) + " | " + std::to_string(m) + " | " + cell(tM) + " | " + cell(tC) + " | " +
+           cell(tG) + " | " + cell(tW) + " | " + cell(tD);
+  };
+
   int failed = 0;
   for (const auto& in : inputs) {
     try {
@@ -156,22 +208,7 @@ int main(int argc, char** argv) {
       validate(s);
       const auto arm_ptr = make_arm(s.arm);
       const Manipulator& arm = *arm_ptr;
-      const int n = arm.dof(), m = arm.num_params();
-      const auto st = draw_states(n);
-      Mat M(n, n), C(n, n), W(n, m);
-      Vec G(n), cdq(n);
-
-      const Timing tM = time_op(st, R, [&](const State& x) { arm.mass(x.q, M); return M(n - 1, 0); });
-      const Timing tC = time_op(st, R, [&](const State& x) { arm.coriolis(x.q, x.dq, C); return C(n - 1, 0); });
-      const Timing tG = time_op(st, R, [&](const State& x) { arm.gravity(x.q, G); return G(0); });
-      const Timing tW = time_op(st, R, [&](const State& x) {
-        arm.regressor(x.q, x.dq, x.v, x.dv, W);
-        return W(n - 1, m - 1);
-      });
-      const Timing tD = time_op(st, R, [&](const State& x) {
-        arm.dynamics(x.q, x.dq, x.v, x.dv, M, cdq, G, W);
-        return M(n - 1, 0) + cdq(0) + G(0) + W(n - 1, m - 1);
-      });
+      const std::string cells = model_cells(arm);
 
       std::string run_cell = "-", rhs_cell = "-";
       if (run) {
@@ -195,14 +232,20 @@ int main(int argc, char** argv) {
         if (s.iterations != 21) run_cell += " (" + std::to_string(s.iterations) + " it)";
         rhs_cell = std::to_string(rhs);
       }
-      std::printf("| %s (%s) | %d | %d | %s | %s | %s | %s | %s | %s | %s |\n", in.label.c_str(),
-                  arm.name().c_str(), n, m, cell(tM).c_str(), cell(tC).c_str(), cell(tG).c_str(),
-                  cell(tW).c_str(), cell(tD).c_str(), run_cell.c_str(), rhs_cell.c_str());
+      std::printf("| %s (%s) | %s | %s | %s |\n", in.label.c_str(), arm.name().c_str(), cells.c_str(),
+                  run_cell.c_str(), rhs_cell.c_str());
       std::fflush(stdout);
     } catch (const std::exception& e) {
       std::fprintf(stderr, "%s: skipped: %s\n", in.label.c_str(), e.what());
       ++failed;
     }
+  }
+  std::printf("\nmade-up revolute chains (random geometry, seed = n), base parameters:\n\n"
+              "| joints | dof | num_params | M | C | G | W | dynamics |\n|---|---|---|---|---|---|---|---|\n");
+  for (int n : {2, 3, 6, 7, 16}) {
+    const SerialChain arm(random_chain(n, static_cast<std::uint64_t>(n)), "random");
+    std::printf("| %d | %s |\n", n, model_cells(arm).c_str());
+    std::fflush(stdout);
   }
   return failed ? 1 : 0;
 }

@@ -6,12 +6,18 @@
 #   ilc simulate examples/puma560/scenario.yaml --out results/puma560
 name: puma560
 
-arm:                      # rigid links only: no motor inertia Jm G^2, no friction (see the URDF)
+arm:                      # rigid links plus the motors' reflected inertia; no friction (see the URDF)
   type: urdf
   file: ../urdf/puma560.urdf   # relative to this file's folder
   base_link: base_link    # DH frame 0, at shoulder height, z up
   tip_link: flange        # DH frame 6
   gravity: [0, 0, -9.81]  # m/s^2, in base_link
+  parameters: base        # the adaptive law's theta: the identifiable (base) combinations; or standard
+  # Reflected rotor inertia Jm G^2 per joint (kg m^2), from the same source (mdl_puma560.m:
+  # Jm = 200e-6 (joints 1-3), 33e-6 (4-6) kg m^2; G = -62.6111, 107.815, -53.7063, 76.0364,
+  # 71.923, 76.686). It is most of the wrist's inertia: without it M(6,6) is 4e-5 kg m^2 and the
+  # closed loop is stiff (README, "Tune gains for a new arm", gives the run without it).
+  armature: [0.784, 2.325, 0.577, 0.191, 0.171, 0.194]
 
 references:               # q_d per joint; sinusoid: offset + amplitude * f(omega t + phase), f = cos|sin
   # Around c = [0, 0.6, -0.4, 0, 0.5, 0] rad (Corke's angles): upper arm 0.6 rad above horizontal,

@@ -2,6 +2,7 @@
 // Property 1 and Property 2 at random states, mass_dot against a central difference, M, G and
 // C q' against Orocos KDL built from the same URDF, and every refused URDF naming its element.
 #define BOOST_TEST_MODULE test_serial_chain
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -496,4 +497,59 @@ BOOST_AUTO_TEST_CASE(branch_between_base_and_tip_is_refused) {
     <joint name="j2" type="continuous"><parent link="b"/><child link="l2"/><axis xyz="0 0 1"/></joint>
     </robot>)";
   check_refused(urdf, "l1", "l2", "b -> l2");
+}
+
+// Armature: M gains diag(Ia) and nothing else changes; the standard set gains one parameter per
+// joint (W column v'_j); Property 2 holds in both sets; the base set regroups the armatures of
+// joints 1 and 2 into link 1's and link 2's Izz: their columns are the same, v'_j e_j (link 1
+// turns only about the base's fixed axis; z1 is perpendicular to z0, so link 2's spin about z1
+// does not depend on q1'), the classical regrouping of Ia1 and Ia2 into ZZ1R and ZZ2R.
+BOOST_AUTO_TEST_CASE(armature_adds_to_the_diagonal_of_M) {
+  ChainSpec spec = load(kPuma);
+  const SerialChain bare(spec, "bare");
+  const double Ia[6] = {0.784, 2.325, 0.577, 0.191, 0.171, 0.194};  // Corke's Jm G^2, kg m^2
+  for (int i = 0; i < 6; ++i) spec.joints[i].armature = Ia[i];
+  const SerialChain arm(spec, "armature"), arm_s(spec, "armature", SerialChain::Parameters::kStandard);
+  BOOST_REQUIRE_EQUAL(arm_s.num_params(), 66);
+  BOOST_CHECK_EQUAL(arm_s.standard_names()[61], "joint2.Ia");
+  BOOST_CHECK_EQUAL(arm.num_params(), bare.num_params() + 4);
+  std::mt19937_64 gen(3);
+  Mat M(6, 6), Mb(6, 6), C(6, 6), Cb(6, 6);
+  Vec G(6), Gb(6);
+  for (int s = 0; s < 20; ++s) {
+    const Vec q = random_q(gen, arm), dq = random_vec(gen, 6, -2, 2);
+    arm.mass(q, M);
+    bare.mass(q, Mb);
+    arm.coriolis(q, dq, C);
+    bare.coriolis(q, dq, Cb);
+    arm.gravity(q, G);
+    bare.gravity(q, Gb);
+    Mat D = M - Mb;
+    for (int i = 0; i < 6; ++i) {
+      ILC_CHECK_ABS("M - M_bare diagonal " << i, D(i, i), Ia[i], 1e-14);  // one addition
+      D(i, i) = 0.0;
+    }
+    BOOST_CHECK_EQUAL(max_abs(D), 0.0);  // off the diagonal: the same operations, bit for bit
+    BOOST_CHECK_EQUAL(max_abs(C - Cb), 0.0);
+    BOOST_CHECK_EQUAL((G - Gb).cwiseAbs().maxCoeff(), 0.0);
+  }
+  check_properties(arm, 8);
+  check_properties(arm_s, 9);
+  const std::vector<std::string> names = arm.parameter_names();
+  const std::vector<std::string> all = arm.standard_names();
+  for (int j : {1, 2}) {
+    const std::string ia = "joint" + std::to_string(j) + ".Ia", zz = "link" + std::to_string(j) + "_rot.Izz";
+    BOOST_CHECK(std::find(names.begin(), names.end(), ia) == names.end());
+    const auto kept = std::find(names.begin(), names.end(), zz) - names.begin();
+    const auto& dep = arm.base().dependent;
+    const auto d = std::find(dep.begin(), dep.end(), std::find(all.begin(), all.end(), ia) - all.begin()) - dep.begin();
+    BOOST_REQUIRE(kept < arm.num_params() && d < static_cast<long>(dep.size()));
+    ILC_CHECK_ABS(ia << " into " << zz, arm.base().K(kept, d), 1.0, 1e-12);  // a least-squares solve
+  }
+  for (int j : {3, 4, 5, 6})
+    BOOST_CHECK(std::find(names.begin(), names.end(), "joint" + std::to_string(j) + ".Ia") != names.end());
+  spec.joints[3].armature = -0.1;
+  BOOST_CHECK_EXCEPTION(SerialChain(spec, "neg"), ilc::InputError, [](const ilc::InputError& e) {
+    return std::string(e.what()).find("joint4' armature") != std::string::npos;
+  });
 }
