@@ -79,11 +79,13 @@ int model(const ModelOptions& o) {
       const Vec tb = bp.to_base(chain->standard_theta());
       json list = json::array();
       for (int i = 0; i < bp.size(); ++i) {
-        json plus = json::object();
+        json plus = json::array();  // [standard name, coefficient], in the standard order
         for (size_t d = 0; d < bp.dependent.size(); ++d)
           if (bp.K(i, static_cast<Eigen::Index>(d)) != 0.0)
-            plus[names[bp.dependent[d]]] = bp.K(i, static_cast<Eigen::Index>(d));
-        list.push_back({{"name", names[bp.kept[i]]}, {"value", tb[i]}, {"plus", plus}});
+            plus.push_back({names[bp.dependent[d]], bp.K(i, static_cast<Eigen::Index>(d))});
+        // named as SerialChain::parameter_names names them: R when it regroups others
+        list.push_back({{"name", names[bp.kept[i]] + (plus.empty() ? "" : "R")},
+                        {"standard", names[bp.kept[i]]}, {"value", tb[i]}, {"plus", plus}});
       }
       out["base"] = {{"parameters", list},
                      {"smallest_kept_residual", bp.smallest_kept_residual},

@@ -64,8 +64,9 @@ controller:               # (17)-(19) and (53)-(55): the paper's gains as the st
   alpha: 5                # not in the paper; as in examples/paper_2link (1/alpha = t_h / 3)
   phi: 0.0005             # boundary layer of (8)
   nu: 0.0005              # boundary layer of the initial-rectifying scheme
-  # Projection bound of (18): at least max|theta_i|. With the standard parameters (ten per link,
-  # what `ilc model` prints) that is m2 = 17.4 kg; the others are below 7.
+  # Projection bound of (18): at least max|theta_i|. The base parameters (what `ilc model`
+  # prints under "theta") reach 4.07 (ZZ1R, with the armature); with arm.parameters: standard
+  # the largest is m2 = 17.4 kg. 20 covers both.
   thetabar: 20
   dbar: 5                 # projection bound of (19), above every disturbance.bound
   theta_in_control: saturated   # (17) with theta_k = sat(thetahat_k), as the proof uses; or unsaturated
@@ -112,4 +113,5 @@ tuning:                   # ilc tune: the searched gains (the rest stay as above
   max_seconds: 0          # wall time of the search; 0: none
   run_seconds: 600        # wall-time cap of one draw's simulation (21 iterations of 6 joints); beyond it, a failed point
 
-# No identification section: not validated for this arm (ilc identify refuses URDF arms for now).
+# No identification section: ilc identify's defaults hold (the excitation keeps inside the URDF's
+# joint and speed limits, less 5% of each range).

@@ -62,6 +62,7 @@ Comparison compare_warm_start(const Scenario& s, const Vec& theta, const std::st
   Comparison c;
   c.warm_theta = theta;
   c.warm_from = from;
+  c.parameter_names = make_arm(s.arm)->parameter_names();
   std::vector<double> r0, r1, rm, rq;
   for (int d = 0; d < draws; ++d) {
     Scenario sd = s;
@@ -92,8 +93,8 @@ std::string write_comparison(const std::string& dir_name, const Comparison& c, c
   const int n = static_cast<int>(c.draws.front().cold.records.front().max_abs_q_err.size());
   const int K = static_cast<int>(c.draws.front().cold.records.size());
   std::string lt = "seed,run,k", jh = "seed,k,J_cold,J_warm";
-  for (int i = 1; i <= m; ++i) lt += ",theta" + std::to_string(i) + "_mean";
-  for (int i = 1; i <= m; ++i) lt += ",theta" + std::to_string(i) + "_spread";
+  for (const std::string& p : c.parameter_names) lt += "," + p + "_mean";
+  for (const std::string& p : c.parameter_names) lt += "," + p + "_spread";
   for (const char* run : {"cold", "warm"})
     for (int j = 1; j <= n; ++j) jh += ",max_abs_q_err_" + std::to_string(j) + "_" + run;
   lt += "\n";

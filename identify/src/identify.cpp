@@ -27,14 +27,31 @@ namespace {
 // verify report's (report.json too) may not.
 constexpr const char* kMarker = "estimates.csv";
 
-// The scenario's identification section, with its per-joint defaults filled in.
-ExcitationSpec excitation_spec(const IdentificationSpec& I, int n, std::uint64_t seed) {
+// The scenario's identification section, with its per-joint defaults filled in: a URDF arm's
+// own position limits less 5% of the range at each end (clear of the hard stops) and its speed
+// limits, where it gives them; else -1.5, 1.5 rad and 3 rad/s.
+ExcitationSpec excitation_spec(const IdentificationSpec& I, int n, std::uint64_t seed, const ChainSpec* chain) {
   ExcitationSpec e;
   e.harmonics = I.harmonics;
   e.period = I.period;
-  e.q_min = I.q_min.size() ? I.q_min : Vec::Constant(n, -1.5);
-  e.q_max = I.q_max.size() ? I.q_max : Vec::Constant(n, 1.5);
-  e.dq_max = I.dq_max.size() ? I.dq_max : Vec::Constant(n, 3.0);
+  const auto limit = [&](int j, double JointSpec::*field, double fallback) {
+    const double v = chain ? chain->joints[static_cast<size_t>(j)].*field : fallback;
+    return std::isfinite(v) ? v : fallback;
+  };
+  Vec lo(n), hi(n), dq(n);
+  for (int j = 0; j < n; ++j) {
+    lo[j] = limit(j, &JointSpec::lower, -1.5);
+    hi[j] = limit(j, &JointSpec::upper, 1.5);
+    if (chain && std::isfinite(chain->joints[static_cast<size_t>(j)].lower)) {
+      const double margin = 0.05 * (hi[j] - lo[j]);
+      lo[j] += margin;
+      hi[j] -= margin;
+    }
+    dq[j] = limit(j, &JointSpec::velocity, 3.0);
+  }
+  e.q_min = I.q_min.size() ? I.q_min : lo;
+  e.q_max = I.q_max.size() ? I.q_max : hi;
+  e.dq_max = I.dq_max.size() ? I.dq_max : dq;
   e.max_evaluations = I.design_evals;
   e.seed = seed;
   return e;
@@ -140,7 +157,7 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
     const double qn = o.q_noise.value_or(I.q_noise), tn = o.tau_noise.value_or(I.tau_noise);
     syn_q_noise = qn;
     syn_tau_noise = tn;
-    ExcitationSpec es = excitation_spec(I, n, o.seed);
+    ExcitationSpec es = excitation_spec(I, n, o.seed, s.arm.chain.get());
     es_used = es;
     res.excitation = design_excitation(arm, es);
     es.seed = validation_seed(o.seed);

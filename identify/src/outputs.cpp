@@ -142,7 +142,12 @@ void write_outputs(const std::string& dir_name, const OutputInputs& in, const Id
               {"residual_rms", e.residual_rms}, {"jacobian_condition", e.jacobian_condition}, {"residuals", e.residuals}, {"ceres_iterations", e.iterations},
               {"ceres_seconds", e.seconds}, {"termination", e.termination}, {"converged", e.converged},
               {"validation_torque_rmse", vec_json(res.validation_rmse[i])}};
-    if (res.truth) j["relative_error"] = vec_json(e.theta.cwiseQuotient(*res.truth) - Vec::Ones(m));
+    if (res.truth) {  // null where the truth is 0 (a base parameter of a symmetric link)
+      json rel = json::array();
+      for (int p = 0; p < m; ++p)
+        rel.push_back((*res.truth)[p] != 0.0 ? json(e.theta[p] / (*res.truth)[p] - 1.0) : json(nullptr));
+      j["relative_error"] = rel;
+    }
     if (!res.validation_rmse_truth.empty()) j["validation_torque_rmse_truth"] = vec_json(res.validation_rmse_truth[i]);
     ests.push_back(j);
   }

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <sstream>
 #include <string>
 
@@ -337,4 +338,62 @@ BOOST_AUTO_TEST_CASE(urdf_arm_in_a_scenario) {
   BOOST_TEST(sl.limits.torque[0] == 30.0);
   BOOST_TEST(sl.limits.torque[1] == 12.0);
   BOOST_TEST(sl.limits.torque_rate[1] == 2 * M_PI * 50 * 12.0);
+}
+
+// Every command on a spatial URDF arm (examples/arm_3dof: yaw, shoulder, elbow; 15 base
+// parameters), with small budgets: each runs to completion, writes its outputs, and keeps to the
+// arm's size; identify finds each base parameter within 5 of its standard errors (a calibrated
+// estimate is beyond 4.4 sigma with probability 1e-5 per parameter).
+BOOST_AUTO_TEST_CASE(every_command_runs_on_a_3dof_urdf_arm) {
+  const TempDir d;
+  std::ifstream in(std::string(ILC_SOURCE_DIR) + "/examples/arm_3dof/scenario.yaml");
+  std::string y((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  y.replace(y.find("file: ../urdf/arm_3dof.urdf"), 27,
+            "file: " + std::string(ILC_SOURCE_DIR) + "/examples/urdf/arm_3dof.urdf");
+  y.replace(y.find("iterations: 21"), 14, "iterations: 3");
+  y.replace(y.find("store: [19, 20]"), 15, "store: [2]");
+  y += "tuning:\n  parameters:\n    mu: {lower: 1, upper: 50}\n    phi: {lower: 1.0e-5, upper: 1.0e-2}\n"
+       "  draws: 1\n  holdout_draws: 1\n  max_evals: 4\n";
+  const std::string scenario = d.file("arm3.yaml", y);
+
+  Result rs = run("simulate " + scenario + " --no-plots --out " + (d / "sim"));
+  BOOST_TEST(rs.code == 0, rs.output);
+  std::ifstream it(d / "sim/iterations.csv");
+  std::string header;
+  std::getline(it, header);
+  BOOST_TEST(contains(header, "max_abs_q_err_3"), header);
+  BOOST_TEST(!contains(header, "max_abs_q_err_4"), header);
+
+  // verify: exit 0 (every claim holds) or 1 (some violated); Properties 1 and 2 must hold
+  Result rv = run("verify " + scenario + " --iterations 2 --property-points 20 --out " + (d / "ver"));
+  BOOST_TEST((rv.code == 0 || rv.code == 1), rv.output);
+  std::ifstream vin(d / "ver/report.json");
+  const nlohmann::json vr = nlohmann::json::parse(vin);
+  int props = 0;
+  for (const auto& c : vr["claims"])
+    if (c["id"] == "property1" || c["id"] == "property2") {
+      ++props;
+      BOOST_TEST(c["status"].get<std::string>() == "holds", c.dump());
+    }
+  BOOST_TEST(props == 2);
+
+  // tune: exit 0 or 1 (limits met or not), a tuned scenario that reads back with 3 joints
+  Result rt = run("tune " + scenario + " --no-plots --threads 1 --out " + (d / "tune"));
+  BOOST_TEST((rt.code == 0 || rt.code == 1), rt.output);
+  Result rm = run("model " + (d / "tune/tuned.yaml") + " --q 0.1,0.2,-0.3");
+  BOOST_TEST(rm.code == 0, rm.output);
+  BOOST_TEST(contains(rm.output, "\"num_params\": 15"), rm.output);
+
+  Result ri = run("identify " + scenario + " --no-compare --no-plots --out " + (d / "id"));
+  BOOST_TEST(ri.code == 0, ri.output);
+  std::ifstream rin(d / "id/report.json");
+  const nlohmann::json rep = nlohmann::json::parse(rin);
+  for (const auto& e : rep["estimates"]) {
+    BOOST_REQUIRE_EQUAL(e["theta"].size(), 15u);
+    for (int p = 0; p < 15; ++p) {
+      const double z = (e["theta"][p].get<double>() - rep["truth"][p].get<double>()) /
+                       e["std_error"][p].get<double>();
+      BOOST_TEST(std::abs(z) < 5.0, e["method"] << " parameter " << p << ": " << z << " standard errors off");
+    }
+  }
 }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <regex>
 #include <string>
 
@@ -158,7 +159,7 @@ BOOST_AUTO_TEST_CASE(broken_theorem_assumptions_are_named_not_refused) {
   const Scenario s = parse_scenario(paper_with("  thetabar: 20", "  thetabar: 0.5"), "t.yaml");
   const auto w = broken_assumptions(s);  // theta = [1.0, 0.32, 0.4]: only theta_1 is outside
   BOOST_REQUIRE_EQUAL(w.size(), 1u);
-  BOOST_TEST(w[0].find("|theta_1| = 1 exceeds controller.thetabar") != std::string::npos, w[0]);
+  BOOST_TEST(w[0].find("|theta_1| ((m1+m2) r1^2) = 1 exceeds controller.thetabar") != std::string::npos, w[0]);
   const Scenario d = parse_scenario(paper_with("  dbar: 5", "  dbar: 0.25"), "t.yaml");
   BOOST_TEST(broken_assumptions(d).size() == 2u);  // both d_{j,m} = 0.5 > 0.25
 }
@@ -230,4 +231,38 @@ BOOST_AUTO_TEST_CASE(rk4_method) {
                  "solver.rk4_step = 3e-04: must divide time.grid_step into a whole number of steps");
   expect_refused(paper_with(rtol, "  method: rk4\n" + rtol), "solver.rk4_step = 0: must be > 0");
   expect_refused(paper_with(rtol, "  method: euler\n" + rtol), "solver.method = 'euler': must be one of bdf, rk4");
+}
+
+// A URDF arm: parameters and armature are read, validated naming the field, and round-trip;
+// URDF friction, which the plant (1) does not have, is named rather than dropped silently.
+BOOST_AUTO_TEST_CASE(urdf_arm_keys_round_trip_and_friction_is_named) {
+  std::ifstream in(std::string(ILC_SOURCE_DIR) + "/examples/arm_3dof/scenario.yaml");
+  std::string y((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  y.replace(y.find("file: ../urdf/arm_3dof.urdf"), 27,
+            "file: " + std::string(ILC_SOURCE_DIR) + "/examples/urdf/arm_3dof.urdf");
+  const std::string with = y.replace(y.find("  parameters: base"), 18,
+                                     "  parameters: standard\n  armature: [0.1, 0.2, 0.3]");
+  const Scenario s = parse_scenario(with, "arm3.yaml");
+  BOOST_TEST(s.arm.parameters == "standard");
+  BOOST_TEST(s.arm.armature.size() == 3);
+  BOOST_TEST(make_arm(s.arm)->num_params() == 33);  // 10 per link and 3 armatures
+  const Scenario back = parse_scenario(scenario_to_yaml(s), "back.yaml");
+  BOOST_TEST(back.arm.parameters == "standard");
+  BOOST_TEST((back.arm.armature == s.arm.armature));
+  const auto refused = [&](const std::string& from, const std::string& to, const std::string& needle) {
+    std::string bad = with;
+    bad.replace(bad.find(from), from.size(), to);
+    try {
+      validate(parse_scenario(bad, "bad.yaml"));
+      BOOST_ERROR("accepted: " << to);
+    } catch (const InputError& e) {
+      BOOST_TEST(std::string(e.what()).find(needle) != std::string::npos, e.what());
+    }
+  };
+  refused("armature: [0.1, 0.2, 0.3]", "armature: [0.1, 0.2]", "arm.armature");
+  refused("armature: [0.1, 0.2, 0.3]", "armature: [0.1, -0.2, 0.3]", "arm.armature[1]");
+  refused("parameters: standard", "parameters: minimal", "arm.parameters");
+  const auto w = broken_assumptions(s);  // yaw 0.8 / 0.3, shoulder 1.2 / 0.5, elbow: see the URDF
+  BOOST_TEST(w.size() >= 2u);
+  BOOST_TEST(w[0].find("joint 'yaw' has URDF <dynamics> friction") != std::string::npos, w[0]);
 }

@@ -296,10 +296,22 @@ BOOST_AUTO_TEST_CASE(recursive_algorithms_equal_the_energy_based_reference) {
 // standard vector (not only the arm's own); W_b of full column rank on those states; and the
 // planar arm's set equal to its closed form (Khalil and Dombre, planar 2R in a vertical plane:
 // ZZ1R = ZZ1 + m2 l1^2, MX1R = MX1 + m2 l1, MY1, ZZ2, MX2, MY2).
+// A PUMA with Corke's rotor inertias as armature (kg m^2), and the prismatic test chain.
+SerialChain puma_with_armature() {
+  ChainSpec spec = load(kPuma);
+  const double Ia[6] = {0.784, 2.325, 0.577, 0.191, 0.171, 0.194};
+  for (int i = 0; i < 6; ++i) spec.joints[i].armature = Ia[i];
+  return SerialChain(spec, "puma_armature");
+}
+
+SerialChain prismatic_chain(SerialChain::Parameters set = SerialChain::Parameters::kBase) {
+  return SerialChain(ilc::load_urdf_chain_from_string(kPrismaticUrdf, "b", "l3"), "rpr", set);
+}
+
 BOOST_AUTO_TEST_CASE(base_parameters_reproduce_the_standard_regressor) {
-  for (const Arm* a : {&kPlanar, &kArm3, &kPuma}) {
-    const SerialChain arm = make_chain(*a);
-    const int n = arm.dof(), m = arm.num_params(), ms = 10 * n;
+  for (const SerialChain& arm : {make_chain(kPlanar), make_chain(kArm3), make_chain(kPuma),
+                                 puma_with_armature(), prismatic_chain()}) {
+    const int n = arm.dof(), m = arm.num_params(), ms = static_cast<int>(arm.standard_theta().size());
     const ilc::BaseParameters& b = arm.base();
     BOOST_REQUIRE_EQUAL(b.size(), m);
     std::mt19937_64 gen(5);
@@ -316,16 +328,16 @@ BOOST_AUTO_TEST_CASE(base_parameters_reproduce_the_standard_regressor) {
       const double e = (Wb * theta_b - ys).norm() / (Ws.cwiseAbs() * theta_s.cwiseAbs()).norm();
       worst = std::max(worst, e);
       // 1e-10: an identity up to the rounding of K (a least-squares solve, about 1e-14).
-      BOOST_CHECK_MESSAGE(e <= 1e-10, a->file << " state " << s << ": base vs standard " << e);
+      BOOST_CHECK_MESSAGE(e <= 1e-10, arm.name() << " state " << s << ": base vs standard " << e);
       stack.middleRows(s * n, n) = Wb;
     }
-    // Columns scaled to unit norm: a base set has no direction the data cannot see.
-    for (int c = 0; c < m; ++c) stack.col(c).normalize();
+    // A base set has no direction the data cannot see. Unscaled: scaling each column to unit
+    // norm would make a column of pure rounding noise look independent (a bug this caught).
     const Eigen::JacobiSVD<Mat> svd(stack);
     const double cond = svd.singularValues()[0] / svd.singularValues()[m - 1];
-    BOOST_CHECK_MESSAGE(cond < 1e6, a->file << ": base regressor condition " << cond);
-    BOOST_TEST_MESSAGE(a->file << ": " << m << " base of " << ms << " standard parameters; worst "
-                               << "relative mismatch " << worst << "; scaled condition " << cond
+    BOOST_CHECK_MESSAGE(cond < 1e6, arm.name() << ": base regressor condition " << cond);
+    BOOST_TEST_MESSAGE(arm.name() << ": " << m << " base of " << ms << " standard parameters; worst "
+                               << "relative mismatch " << worst << "; condition " << cond
                                << "; greedy residuals: smallest kept " << b.smallest_kept_residual
                                << ", largest dropped " << b.largest_dropped_residual);
   }
@@ -341,8 +353,8 @@ BOOST_AUTO_TEST_CASE(base_parameters_reproduce_the_standard_regressor) {
   };
   BOOST_REQUIRE_EQUAL(arm.num_params(), 6);
   constexpr double kTol = 1e-12;  // K from a least-squares solve: rounding only
-  ILC_CHECK_ABS("ZZ1R", value("link1.Izz"), (0.5 + 0.5) * 1.0, kTol);  // (48)'s theta1
-  ILC_CHECK_ABS("MX1R", value("link1.mcx"), (0.5 + 0.5) * 1.0, kTol);
+  ILC_CHECK_ABS("ZZ1R", value("link1.IzzR"), (0.5 + 0.5) * 1.0, kTol);  // (48)'s theta1
+  ILC_CHECK_ABS("MX1R", value("link1.mcxR"), (0.5 + 0.5) * 1.0, kTol);
   ILC_CHECK_ABS("MY1", value("link1.mcy"), 0.0, kTol);
   ILC_CHECK_ABS("ZZ2", value("link2.Izz"), 0.5 * 0.8 * 0.8, kTol);     // (48)'s theta2
   ILC_CHECK_ABS("MX2", value("link2.mcx"), 0.5 * 0.8, kTol);           // (48)'s theta3 / r1
@@ -351,8 +363,9 @@ BOOST_AUTO_TEST_CASE(base_parameters_reproduce_the_standard_regressor) {
 
 // The regressor partials against central differences of y = W(q, dq, v, dv) theta.
 BOOST_AUTO_TEST_CASE(regressor_partials_match_finite_differences) {
-  for (const Arm* a : {&kArm3, &kPuma}) {
-    const SerialChain arm = make_chain(*a);
+  for (const SerialChain& arm : {make_chain(kArm3), make_chain(kPuma), puma_with_armature(),
+                                 make_chain(kPuma, SerialChain::Parameters::kStandard), prismatic_chain(),
+                                 prismatic_chain(SerialChain::Parameters::kStandard)}) {
     const int n = arm.dof(), m = arm.num_params();
     std::mt19937_64 gen(17);
     Mat Yq(n, n), Ydq(n, n), Yv(n, n), Ydv(n, n), W(n, m);
@@ -374,7 +387,7 @@ BOOST_AUTO_TEST_CASE(regressor_partials_match_finite_differences) {
           const Vec fd = (yp - W * th) / (2.0 * h);
           // Central difference at h = 1e-6: truncation ~1e-12 |y'''|, rounding ~1e-10 |y|.
           for (int i = 0; i < n; ++i)
-            ILC_CHECK_MIXED(a->file << " state " << s << " block " << g << " (" << i << "," << k
+            ILC_CHECK_MIXED(arm.name() << " state " << s << " block " << g << " (" << i << "," << k
                                     << ")", (*got[g])(i, k), fd[i], 1e-6);
         }
     }
@@ -538,9 +551,10 @@ BOOST_AUTO_TEST_CASE(armature_adds_to_the_diagonal_of_M) {
   const std::vector<std::string> names = arm.parameter_names();
   const std::vector<std::string> all = arm.standard_names();
   for (int j : {1, 2}) {
-    const std::string ia = "joint" + std::to_string(j) + ".Ia", zz = "link" + std::to_string(j) + "_rot.Izz";
+    const std::string ia = "joint" + std::to_string(j) + ".Ia", zz = "link" + std::to_string(j) + "_rot.IzzR";
     BOOST_CHECK(std::find(names.begin(), names.end(), ia) == names.end());
     const auto kept = std::find(names.begin(), names.end(), zz) - names.begin();
+    BOOST_REQUIRE(arm.base().kept[kept] == std::find(all.begin(), all.end(), zz.substr(0, zz.size() - 1)) - all.begin());
     const auto& dep = arm.base().dependent;
     const auto d = std::find(dep.begin(), dep.end(), std::find(all.begin(), all.end(), ia) - all.begin()) - dep.begin();
     BOOST_REQUIRE(kept < arm.num_params() && d < static_cast<long>(dep.size()));
@@ -552,4 +566,83 @@ BOOST_AUTO_TEST_CASE(armature_adds_to_the_diagonal_of_M) {
   BOOST_CHECK_EXCEPTION(SerialChain(spec, "neg"), ilc::InputError, [](const ilc::InputError& e) {
     return std::string(e.what()).find("joint4' armature") != std::string::npos;
   });
+}
+
+// dynamics(), the integrator's one call, gives what the separate calls give: M, C q', G, W.
+BOOST_AUTO_TEST_CASE(dynamics_equals_the_separate_calls) {
+  const ilc::Planar2Link planar(ilc::Planar2LinkParams{});
+  const SerialChain chains[] = {make_chain(kArm3), puma_with_armature(),
+                                make_chain(kPuma, SerialChain::Parameters::kStandard)};
+  std::vector<const ilc::Manipulator*> arms{&planar};
+  for (const SerialChain& c : chains) arms.push_back(&c);
+  for (const ilc::Manipulator* arm : arms) {
+    const int n = arm->dof(), m = arm->num_params();
+    std::mt19937_64 gen(21);
+    Mat M(n, n), M1(n, n), C(n, n), W(n, m), W1(n, m);
+    Vec cdq(n), G(n), G1(n);
+    for (int s = 0; s < 20; ++s) {
+      const Vec q = random_vec(gen, n, -M_PI, M_PI), dq = random_vec(gen, n, -2, 2);
+      const Vec v = random_vec(gen, n, -2, 2), dv = random_vec(gen, n, -5, 5);
+      arm->dynamics(q, dq, v, dv, M, cdq, G, W);
+      arm->mass(q, M1);
+      arm->coriolis(q, dq, C);
+      arm->gravity(q, G1);
+      arm->regressor(q, dq, v, dv, W1);
+      // M, G, W: the same operations, bit for bit; C q' by another route (the Newton-Euler pass
+      // with v = q' against the matrix times q'): rounding of O(n) sums.
+      BOOST_CHECK_EQUAL(max_abs(M - M1), 0.0);
+      BOOST_CHECK_EQUAL((G - G1).cwiseAbs().maxCoeff(), 0.0);
+      BOOST_CHECK_EQUAL(max_abs(W - W1), 0.0);
+      const Vec Cdq = C * dq;
+      BOOST_CHECK_MESSAGE((cdq - Cdq).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + Cdq.cwiseAbs().maxCoeff()),
+                          arm->name() << " state " << s << ": C q' " << (cdq - Cdq).cwiseAbs().maxCoeff());
+    }
+  }
+}
+
+// The reduction itself on a stack whose answer is known: columns a, b, a + 2b, a column that is
+// zero but for rounding noise, and an exactly zero one.
+BOOST_AUTO_TEST_CASE(base_parameters_of_a_known_stack) {
+  std::mt19937_64 gen(4);
+  Mat Y(30, 5);
+  Y.col(0) = random_vec(gen, 30, -1, 1);
+  Y.col(1) = random_vec(gen, 30, -1, 1);
+  Y.col(2) = Y.col(0) + 2.0 * Y.col(1);
+  Y.col(3) = 1e-17 * random_vec(gen, 30, -1, 1);
+  Y.col(4).setZero();
+  const ilc::BaseParameters b = ilc::base_parameters(Y, {0, 1, 2, 3, 4});
+  BOOST_REQUIRE_EQUAL(b.size(), 2);
+  BOOST_CHECK((b.kept == std::vector<int>{0, 1}));
+  BOOST_CHECK((b.dependent == std::vector<int>{2, 3, 4}));
+  constexpr double kTol = 1e-14;  // a least-squares solve on well-conditioned columns
+  ILC_CHECK_ABS("K(a, a + 2b)", b.K(0, 0), 1.0, kTol);
+  ILC_CHECK_ABS("K(b, a + 2b)", b.K(1, 0), 2.0, kTol);
+  BOOST_CHECK_EQUAL(b.K(0, 1), 0.0);  // the noise column regroups into nothing (below 1e-10)
+  BOOST_CHECK_EQUAL(b.K(1, 2), 0.0);
+  const Vec th = (Vec(5) << 1.0, 2.0, 3.0, 4.0, 5.0).finished();
+  const Vec tb = b.to_base(th);
+  ILC_CHECK_ABS("theta_b(a)", tb[0], 1.0 + 3.0, kTol);
+  ILC_CHECK_ABS("theta_b(b)", tb[1], 2.0 + 2.0 * 3.0, kTol);
+  // preferring a + 2b first keeps it and a, and regroups b = (a + 2b - a) / 2 into them
+  const ilc::BaseParameters c = ilc::base_parameters(Y, {2, 0, 1, 3, 4});
+  BOOST_CHECK((c.kept == std::vector<int>{2, 0}));
+  BOOST_CHECK_EQUAL(ilc::base_parameters(Mat::Zero(10, 3), {0, 1, 2}).size(), 0);
+  Mat bad = Y;
+  bad(3, 1) = std::nan("");
+  BOOST_CHECK_THROW(ilc::base_parameters(bad, {0, 1, 2, 3, 4}), ilc::InputError);
+  BOOST_CHECK_THROW(ilc::base_parameters(Y, {0, 1, 2, 3}), ilc::InputError);
+  BOOST_CHECK_THROW(ilc::base_parameters(Y, {0, 1, 2, 3, 3}), ilc::InputError);
+  BOOST_CHECK_THROW(ilc::base_parameters(Y, {0, 1, 2, 3, 4}, 0.0), ilc::InputError);
+}
+
+// A URDF whose <limit> gives no range (urdfdom reads omitted lower/upper as 0) is unlimited, not
+// locked: the base set is then the same as with a range (it samples revolute joints over +-pi).
+BOOST_AUTO_TEST_CASE(an_empty_limit_range_is_no_limit) {
+  std::string urdf = kPrismaticUrdf;
+  const std::string from = R"(<limit lower="-3" upper="3" velocity="1" effort="10"/>)";
+  urdf.replace(urdf.find(from), from.size(), R"(<limit effort="10" velocity="1"/>)");
+  const ChainSpec spec = ilc::load_urdf_chain_from_string(urdf, "b", "l3");
+  BOOST_CHECK(std::isnan(spec.joints[0].lower) && std::isnan(spec.joints[0].upper));
+  const SerialChain a(spec, "no-range"), b = prismatic_chain();
+  BOOST_CHECK((a.base().kept == b.base().kept));
 }

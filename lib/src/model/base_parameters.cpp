@@ -10,11 +10,17 @@ namespace ilc {
 Vec BaseParameters::to_base(const Vec& theta_s) const {
   check_size("standard parameters", theta_s.size(),
              static_cast<Eigen::Index>(kept.size() + dependent.size()));
+  // A sum that cancels to rounding (e.g. the products of inertia of a link rotated by pi/2) is
+  // 0, so that a zero base parameter reads as 0, not 1e-18.
   Vec b(size());
   for (int i = 0; i < size(); ++i) {
-    double v = theta_s[kept[i]];
-    for (std::size_t d = 0; d < dependent.size(); ++d) v += K(i, d) * theta_s[dependent[d]];
-    b[i] = v;
+    double v = theta_s[kept[i]], size_of_terms = std::abs(v);
+    for (std::size_t d = 0; d < dependent.size(); ++d) {
+      const double t = K(i, static_cast<Eigen::Index>(d)) * theta_s[dependent[d]];
+      v += t;
+      size_of_terms += std::abs(t);
+    }
+    b[i] = std::abs(v) <= 1e-12 * size_of_terms ? 0.0 : v;
   }
   return b;
 }
@@ -28,6 +34,7 @@ Vec BaseParameters::to_standard(const Vec& theta_b) const {
 
 BaseParameters base_parameters(const Mat& Y, const std::vector<int>& preference, double tol) {
   const int cols = static_cast<int>(Y.cols());
+  if (!(tol > 0.0 && tol < 1.0)) throw InputError("base parameters: tol must be in (0, 1)");
   if (!Y.allFinite()) throw InputError("base parameters: the stacked regressor is not finite");
   std::vector<int> sorted = preference;
   std::sort(sorted.begin(), sorted.end());
@@ -37,16 +44,20 @@ BaseParameters base_parameters(const Mat& Y, const std::vector<int>& preference,
 
   // Greedy modified Gram-Schmidt with one re-orthogonalisation (the basis stays orthonormal to
   // rounding, so a residual of 1e-14 really means dependent).
+  // Residuals are measured against the largest column: a column that is zero but for rounding
+  // (a parameter that never acts, e.g. a product of inertia of a link that only spins) is
+  // dependent, though its own noise is independent of everything.
   BaseParameters b;
   Mat Q(Y.rows(), 0);
   b.smallest_kept_residual = INFINITY;
+  double scale = 0.0;
+  for (int c = 0; c < cols; ++c) scale = std::max(scale, Y.col(c).norm());
   for (int c : preference) {
-    const double norm = Y.col(c).norm();
-    if (norm == 0.0) continue;  // a parameter that never acts (dependent, K column zero)
+    if (scale == 0.0) break;
     Vec r = Y.col(c);
     for (int pass = 0; pass < 2; ++pass)
       for (int k = 0; k < Q.cols(); ++k) r -= Q.col(k).dot(r) * Q.col(k);
-    const double rel = r.norm() / norm;
+    const double rel = r.norm() / scale;
     if (rel > tol) {
       b.kept.push_back(c);
       Q.conservativeResize(Eigen::NoChange, Q.cols() + 1);

@@ -189,8 +189,8 @@ Links links_from(const double* th, int n) {
   return L;
 }
 
-// A portable uniform draw in [lo, hi) (splitmix64), so the base set is the same on every
-// platform and standard library.
+// A portable uniform draw in [lo, hi) (splitmix64): the same states on every platform and
+// standard library, so the same kept set (K and theta_b may differ in the last bits with libm).
 double draw(std::uint64_t& s, double lo, double hi) {
   std::uint64_t z = (s += 0x9E3779B97F4A7C15ULL);
   z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
@@ -211,6 +211,11 @@ Eigen::Matrix<double, 10, 1> standard_parameters(const LinkSpec& link) {
       link.inertia + m * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
   Eigen::Matrix<double, 10, 1> th;
   th << m, m * c[0], m * c[1], m * c[2], I(0, 0), I(0, 1), I(0, 2), I(1, 1), I(1, 2), I(2, 2);
+  // Entries below 1e-12 of the largest of their kind are rounding (a URDF inertia rotated by
+  // pi/2 leaves products of 1e-18): 0, so that a parameter that is zero reads as zero.
+  const double hmax = th.segment<3>(1).cwiseAbs().maxCoeff(), imax = th.tail<6>().cwiseAbs().maxCoeff();
+  for (int k = 1; k < 10; ++k)
+    if (std::abs(th[k]) <= 1e-12 * (k < 4 ? hmax : imax)) th[k] = 0.0;
   return th;
 }
 
@@ -232,6 +237,7 @@ SerialChain::SerialChain(ChainSpec spec, std::string name, Parameters parameters
     Ia_[i] = a;
     armature_ = armature_ || a > 0.0;
   }
+  armature_ = armature_ || spec_.armature_parameters;
   theta_s_.resize(P * n_ + (armature_ ? n_ : 0));
   for (int i = 0; i < n_; ++i) {
     const JointSpec& js = spec_.joints[i];
@@ -247,8 +253,10 @@ SerialChain::SerialChain(ChainSpec spec, std::string name, Parameters parameters
   for (int i = 0; armature_ && i < n_; ++i) theta_s_[P * n_ + i] = Ia_[i];
   inertia_ = links_from(theta_s_.data(), n_);
 
-  // The base set from regressor rows at random states of a fixed seed: positions across the
-  // joint range (or +-pi, +-0.5 m without limits), rates uniform in +-1.
+  // The base set from regressor rows at random states of a fixed seed: revolute positions over
+  // +-pi whatever the limits (W is analytic in q, so a dependency on any interval holds
+  // everywhere, and a narrow range could fake one), prismatic ones across their range (+-0.5 m
+  // without limits), rates uniform in +-1.
   const int states = 40 + 3 * P;
   const int ms = static_cast<int>(theta_s_.size());
   Mat Y(states * n_, ms), W(n_, ms);
@@ -257,9 +265,10 @@ SerialChain::SerialChain(ChainSpec spec, std::string name, Parameters parameters
   for (int s = 0; s < states; ++s) {
     for (int i = 0; i < n_; ++i) {
       const JointSpec& js = spec_.joints[i];
+      const bool ranged = js.type == JointType::prismatic && std::isfinite(js.lower) &&
+                          std::isfinite(js.upper) && js.upper - js.lower >= 1e-3;
       const double wide = js.type == JointType::revolute ? M_PI : 0.5;
-      const double lo = std::isfinite(js.lower) ? js.lower : -wide;
-      const double hi = std::isfinite(js.upper) ? js.upper : wide;
+      const double lo = ranged ? js.lower : -wide, hi = ranged ? js.upper : wide;
       q[i] = draw(seed, lo, hi);
       dq[i] = draw(seed, -1.0, 1.0);
       v[i] = draw(seed, -1.0, 1.0);
@@ -288,11 +297,13 @@ std::vector<std::string> SerialChain::standard_names() const {
   return v;
 }
 
+// A base parameter that regroups others is marked R, as in Khalil's ZZ1R.
 std::vector<std::string> SerialChain::parameter_names() const {
   const std::vector<std::string> s = standard_names();
   if (parameters_ == Parameters::kStandard) return s;
   std::vector<std::string> v;
-  for (int k : base_.kept) v.push_back(s[k]);
+  for (int b = 0; b < base_.size(); ++b)
+    v.push_back(s[base_.kept[b]] + (base_.K.row(b).cwiseAbs().maxCoeff() > 0.0 ? "R" : ""));
   return v;
 }
 
@@ -382,7 +393,8 @@ void SerialChain::dynamics(const Vec& q, const Vec& dq, const Vec& v, const Vec&
 void SerialChain::regressor_partials(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
                                      const Vec& theta, Mat& Yq, Mat& Ydq, Mat& Yv,
                                      Mat& Ydv) const {
-  check_size("serial chain theta", theta.size(), num_params());
+  if (theta.size() != num_params())  // the check alone: its message string would allocate
+    check_size("serial chain theta", theta.size(), num_params());
   double th[(P + 1) * N] = {};  // the standard vector with the same W theta, on the stack
   if (parameters_ == Parameters::kBase)
     for (int b = 0; b < base_.size(); ++b) th[base_.kept[b]] = theta[b];

@@ -138,13 +138,15 @@ ChainSpec chain_of(const urdf::ModelInterface& model, const std::string& base_li
     if (!(axis.norm() > 0.0))
       throw InputError(where + "joint '" + j->name + "' <axis>: expected a nonzero vector");
     js.axis = axis.normalized();
+    // urdfdom reads an omitted lower/upper as 0 and an omitted velocity/effort as 0: an empty
+    // range or a zero limit is taken as no limit, not as a locked joint or a zero torque.
     if (j->limits) {
-      if (j->type != urdf::Joint::CONTINUOUS) {
+      if (j->type != urdf::Joint::CONTINUOUS && j->limits->lower < j->limits->upper) {
         js.lower = j->limits->lower;
         js.upper = j->limits->upper;
       }
-      js.velocity = j->limits->velocity;
-      js.effort = j->limits->effort;
+      if (j->limits->velocity > 0.0) js.velocity = j->limits->velocity;
+      if (j->limits->effort > 0.0) js.effort = j->limits->effort;
     }
     if (j->dynamics) {
       js.damping = j->dynamics->damping;

@@ -299,12 +299,20 @@ void validate(const Scenario& s) {
 std::vector<std::string> broken_assumptions(const Scenario& s) {
   std::vector<std::string> out;
   const Gains& g = s.controller.gains;
-  const Vec theta = make_arm(s.arm)->theta();
+  if (s.arm.chain)  // the plant (1) has no friction term: say so rather than drop it silently
+    for (const JointSpec& j : s.arm.chain->joints)
+      if (j.damping != 0.0 || j.friction != 0.0)
+        out.push_back("joint '" + j.name + "' has URDF <dynamics> friction (damping " + std::to_string(j.damping) +
+                      ", friction " + std::to_string(j.friction) +
+                      "): the plant (1) has no friction term, so it is not simulated");
+  const auto arm = make_arm(s.arm);
+  const Vec theta = arm->theta();
+  const std::vector<std::string> names = arm->parameter_names();
   for (Eigen::Index i = 0; i < theta.size(); ++i)
     if (std::abs(theta[i]) > g.thetabar) {
       std::string v;
       append_number(v, theta[i]);
-      out.push_back("|theta_" + std::to_string(i + 1) + "| = " + v +
+      out.push_back("|theta_" + std::to_string(i + 1) + "| (" + names[static_cast<size_t>(i)] + ") = " + v +
                     " exceeds controller.thetabar: the projection step (24) of the proof fails");
     }
   for (Eigen::Index j = 0; j < s.disturbance.bound.size(); ++j)
@@ -324,6 +332,7 @@ std::shared_ptr<const Manipulator> make_arm(const ArmSpec& spec) {
     c.gravity = spec.gravity;
     for (Eigen::Index i = 0; i < spec.armature.size() && i < c.dof(); ++i)
       c.joints[i].armature = spec.armature[i];
+    c.armature_parameters = spec.armature.size() > 0;
     return std::make_shared<SerialChain>(std::move(c), "urdf:" + spec.tip_link,
                                          spec.parameters == "standard"
                                              ? SerialChain::Parameters::kStandard

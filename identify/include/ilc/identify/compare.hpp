@@ -44,6 +44,7 @@ struct DrawComparison {
 struct Comparison {
   Vec warm_theta;
   std::string warm_from;               // the method that gave it
+  std::vector<std::string> parameter_names;  // of theta, the arm's
   std::vector<DrawComparison> draws;   // seeds run.seed, run.seed + 1, ...
   WarmStartRatios median;              // medians over the draws
 };

@@ -19,9 +19,9 @@ struct BaseParameters {
   std::vector<int> kept;       // standard indices of the base parameters, in base order
   std::vector<int> dependent;  // the others, ascending
   Mat K;                       // kept.size() x dependent.size()
-  // Of the greedy test (column residual after projection on the kept ones, over its own norm):
-  // the smallest among kept columns and the largest among dropped ones. A wide gap between the
-  // two (e.g. 1e-2 against 1e-14) says the rank decision was clear.
+  // Of the greedy test (a column's residual after projection on the kept ones, over the largest
+  // column norm of Y): the smallest among kept columns and the largest among dropped ones. A wide
+  // gap between the two (e.g. 1e-3 against 1e-15) says the rank decision was clear.
   double smallest_kept_residual = 0.0;
   double largest_dropped_residual = 0.0;
 
@@ -33,8 +33,8 @@ struct BaseParameters {
 
 // The reduction of the stack Y (rows: stacked regressor rows, columns: standard parameters);
 // `preference` lists every column once, most preferred first. A column is dependent when its
-// relative residual is at most `tol`. Throws InputError when Y has a non-finite entry or
-// `preference` is not a permutation of the columns.
+// residual, over the largest column norm of Y, is at most `tol`. Throws InputError when Y has a
+// non-finite entry, `preference` is not a permutation of the columns, or tol is not in (0, 1).
 BaseParameters base_parameters(const Mat& Y, const std::vector<int>& preference,
                                double tol = 1e-8);
 

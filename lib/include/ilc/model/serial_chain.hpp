@@ -17,17 +17,24 @@
 // with c the centre of mass and I the inertia about the LINK FRAME ORIGIN, both in link-frame
 // axes: I_o = I_c + m (c^T c 1 - c c^T), I_c about the COM (ChainSpec's LinkSpec::inertia).
 // Base (the default): the identifiable combinations found numerically (base_parameters.hpp) on
-// regressor rows at 40 + 3 m / n random states of a fixed seed. Columns are tried from the tip
-// link to the base, inertias and first moments before masses, so a link's mass is regrouped into
-// the parent's inertia and first moment as in the classical closed forms (Khalil and Dombre).
+// regressor rows at 70 random states of a fixed seed (revolute positions over +-pi, prismatic
+// ones across their range). Columns
+// are tried from the base link to the tip, within a link Izz, Ixx, the products and the first
+// moments x and y before Iyy and the first moment z, then the armatures, masses last; so a link's
+// mass, Iyy and first moment along its axis regroup into its parent's as in the classical closed
+// forms (Khalil and Dombre), for joints about their link frame's z axis. A base parameter keeps
+// the name of its kept standard one, with R appended when others are regrouped into it (ZZ1R:
+// "link1.IzzR"); for joints about another axis the names are still valid, less classical.
 // W theta and every figure of the dynamics are the same in both sets; num_params, theta, W and
 // parameter_names follow the chosen one. Friction (JointSpec::damping, friction) is not part of
 // M, C, G or W. Armature (JointSpec::armature, the reflected rotor inertia) adds diag(Ia) to M;
-// when any joint has one, the standard set gains one parameter per joint, "<joint>.Ia", after
-// the links' 10 n, with W column v'_j.
+// when any joint has one (or ChainSpec::armature_parameters), the standard set gains one
+// parameter per joint, "<joint>.Ia", after the links' 10 n, with W column v'_j.
 //
 // No allocation in the dynamics: work arrays are on the stack with a compile-time maximum of
-// kMaxDof joints. The object is immutable and safe to share between threads.
+// kMaxDof joints (measured with -fstack-usage at -O3: regressor and dynamics about 24 KB,
+// regressor_partials about 104 KB; fine for glibc's 8 MB thread stacks, not for musl's 128 KB).
+// The object is immutable and safe to share between threads.
 #pragma once
 
 #include <array>
@@ -39,7 +46,8 @@
 
 namespace ilc {
 
-// The ten standard parameters of one link (see above) from its mass, COM and COM inertia.
+// The ten standard parameters of one link (see above) from its mass, COM and COM inertia; an
+// entry below 1e-12 of the largest of its kind (first moments, inertias) is rounding: 0.
 Eigen::Matrix<double, 10, 1> standard_parameters(const LinkSpec& link);
 
 class SerialChain final : public Manipulator {

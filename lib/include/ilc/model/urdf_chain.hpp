@@ -21,10 +21,12 @@ struct JointSpec {
   Eigen::Matrix3d origin_rotation = Eigen::Matrix3d::Identity();  // URDF <origin rpy>
   Eigen::Vector3d origin_translation = Eigen::Vector3d::Zero();   // URDF <origin xyz>, m
   Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();                // unit vector, joint frame
-  double lower = kAbsent();     // position limits: rad or m; NaN when absent (continuous)
+  // Limits; NaN when absent. A continuous joint, an empty range (lower >= upper, which is what
+  // urdfdom makes of omitted attributes) and a velocity or effort <= 0 count as absent.
+  double lower = kAbsent();     // position limits: rad or m
   double upper = kAbsent();
-  double velocity = kAbsent();  // |q'| limit, rad/s or m/s; NaN when absent
-  double effort = kAbsent();    // |tau| limit, N m or N; NaN when absent
+  double velocity = kAbsent();  // |q'| limit, rad/s or m/s
+  double effort = kAbsent();    // |tau| limit, N m or N
   double damping = 0.0;         // viscous friction, N m s/rad (URDF <dynamics damping>)
   double friction = 0.0;        // Coulomb friction, N m (URDF <dynamics friction>)
   // Reflected rotor inertia on the joint side (kg m^2, or kg for a prismatic joint): adds to
@@ -52,6 +54,9 @@ struct ChainSpec {
   std::vector<JointSpec> joints;
   std::vector<LinkSpec> links;
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // gravity acceleration in the base frame, m/s^2
+  // The standard parameters include the n armatures even where they are 0 (to identify or
+  // learn rotor inertias not known beforehand); otherwise only when some joint has one.
+  bool armature_parameters = false;
 
   int dof() const { return static_cast<int>(joints.size()); }
 };

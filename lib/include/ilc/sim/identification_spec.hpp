@@ -11,7 +11,7 @@ struct IdentificationSpec {
   // The excitation: a Fourier series per joint, designed within these joint limits.
   int harmonics = 5;
   double period = 10.0;      // s
-  Vec q_min, q_max, dq_max;  // rad, rad/s, one per joint; empty: -1.5, 1.5, 3 for every joint
+  Vec q_min, q_max, dq_max;  // rad, rad/s, one per joint; empty: a URDF arm's limits (less 5%), else -1.5, 1.5, 3
   int design_evals = 3000;   // NLopt evaluations of the design
   // The synthetic experiment: the true arm under a PD law, sampled, with noise.
   Vec kp, kd;                // one per joint; empty: 400 and 40 for every joint
