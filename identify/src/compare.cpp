@@ -171,14 +171,25 @@ std::string write_comparison(const std::string& dir_name, const Comparison& c, c
       ld += "\n";
     }
     const char* colors[] = {"#9400d3", "#009e73", "#56b4e9", "#e69f00", "#0072b2", "#e51e10"};
-    for (int i = 0; i < m; ++i) {
+    if (m > 6) {  // one curve per parameter would be unreadable: the relative distance instead
+      const Vec& ref = truth ? *truth : c.warm_theta;
+      const std::string to = truth ? "the truth" : "the " + c.warm_from + " estimate";
+      std::string nd;
+      for (const LearnedTheta& l : c.draws.front().cold.learned)
+        nd += std::to_string(l.k) + " " + num((l.mean - ref).norm() / ref.norm()) + "\n";
+      plot = "set title 'adaptive law from 0 (seed " + std::to_string(c.draws.front().seed) + "): |mean theta_k on [t_h, T] - theta| / |theta|, theta = " + to +
+             "'; set xlabel 'iteration k'; set ylabel 'relative distance'; set logscale y; plot @l@ u 1:2 w lp pt 7 lc rgb '#9400d3' t 'adaptive law'";
+      if (truth) plot += ", " + num((c.warm_theta - ref).norm() / ref.norm()) + " w l lw 2 lc rgb '#009e73' t '" + c.warm_from + " estimate'";
+      gnuplot_png((dir / "learned_theta.png").string(), plot, {{"l", nd}}, 1000, 600);
+    }
+    for (int i = 0; m <= 6 && i < m; ++i) {
       const std::string col = colors[i % 6], name = "theta_" + std::to_string(i + 1);
       plot += std::string(i ? ", " : "") + "@l@ u 1:" + std::to_string(2 + 2 * i) + ":" + std::to_string(3 + 2 * i) +
               " w yerrorlines lc rgb '" + col + "' pt 7 t '" + name + "(t), adaptive law'";
       if (truth) plot += ", " + num((*truth)[i]) + " w l lc rgb '" + col + "' lw 2 t '" + name + ", truth'";
       plot += ", " + num(c.warm_theta[i]) + " w l lc rgb '" + col + "' dt 2 t '" + name + ", " + c.warm_from + "'";
     }
-    gnuplot_png((dir / "learned_theta.png").string(), plot, {{"l", ld}}, 1000, 600);
+    if (m <= 6) gnuplot_png((dir / "learned_theta.png").string(), plot, {{"l", ld}}, 1000, 600);
   }
   return json{{"scheme", "error-tracking"}, {"iterations", K}, {"sequences_of_draws", c.draws.size()},
               {"warm_theta", vec_json(c.warm_theta)}, {"warm_from", c.warm_from},
