@@ -95,7 +95,7 @@ tuning:                   # ilc tune: the searched gains (the rest stay as above
   draws: 4                # training draws: seeds run.seed .. run.seed+3, the same for every candidate
   holdout_draws: 8        # never seen by the search: the seeds after the training ones
   algorithm: GN_DIRECT_L+LN_SBPLX   # any derivative-free NLopt name, or GLOBAL+LOCAL (polish from the global best)
-  max_evals: 300          # of the search; the tolerance check and the held-out runs come on top
+  max_evals: 300          # of the search; the start (the baseline), the tolerance check and the held-out runs come on top
   local_fraction: 0.3     # GLOBAL+LOCAL: the polish's share of max_evals
   max_seconds: 0          # wall time of the search; 0: none (a wall-time stop cannot be resumed exactly)
   run_seconds: 60         # wall-time cap of one draw's simulation (its 21 iterations); beyond it, a failed point

@@ -108,7 +108,7 @@ tuning:                   # ilc tune: the searched gains (the rest stay as above
   draws: 2                # training draws: seeds run.seed .. run.seed+1, the same for every candidate
   holdout_draws: 4        # never seen by the search: the seeds after the training ones
   algorithm: GN_DIRECT_L+LN_SBPLX   # any derivative-free NLopt name, or GLOBAL+LOCAL (polish from the global best)
-  max_evals: 120          # of the search; the tolerance check and the held-out runs come on top
+  max_evals: 120          # of the search; the start (the baseline), the tolerance check and the held-out runs come on top
   local_fraction: 0.3     # GLOBAL+LOCAL: the polish's share of max_evals
   max_seconds: 0          # wall time of the search; 0: none
   run_seconds: 600        # wall-time cap of one draw's simulation (21 iterations of 6 joints); beyond it, a failed point

@@ -277,12 +277,19 @@ SerialChain::SerialChain(ChainSpec spec, std::string name, Parameters parameters
     standard_regressor(q, dq, v, dv, W);
     Y.middleRows(s * n_, n_) = W;
   }
-  // Base to tip; within a link Izz, Ixx, Ixy, Ixz, Iyz, mcx, mcy, then Iyy and mcz; then the
-  // armatures; masses last (see the header).
+  // Base to tip; within a link, for a joint about its frame's axis a (z when not along x, y or
+  // z) and b, c the next axes in cyclic order: I_aa, I_bb, the products, the first moments b and
+  // c, then I_cc and the first moment a (for a = z: Izz, Ixx, .., mcx, mcy, then Iyy, mcz);
+  // then the armatures; masses last (see the header).
   std::vector<int> order;
-  static constexpr int kWithin[] = {9, 4, 5, 6, 8, 1, 2, 7, 3};
-  for (int i = 0; i < n_; ++i)
-    for (int c : kWithin) order.push_back(P * i + c);
+  static constexpr int kDiag[3] = {4, 7, 9};  // Ixx, Iyy, Izz
+  for (int i = 0; i < n_; ++i) {
+    int a = 2;
+    for (int k = 0; k < 3; ++k)
+      if (std::abs(joints_[i].axis[k]) > 1.0 - 1e-12) a = k;
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    for (int col : {kDiag[a], kDiag[b], 5, 6, 8, 1 + b, 1 + c, kDiag[c], 1 + a}) order.push_back(P * i + col);
+  }
   for (int i = 0; armature_ && i < n_; ++i) order.push_back(P * n_ + i);
   for (int i = 0; i < n_; ++i) order.push_back(P * i);
   base_ = base_parameters(Y, order);

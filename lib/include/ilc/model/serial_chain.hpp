@@ -19,12 +19,12 @@
 // Base (the default): the identifiable combinations found numerically (base_parameters.hpp) on
 // regressor rows at 70 random states of a fixed seed (revolute positions over +-pi, prismatic
 // ones across their range). Columns
-// are tried from the base link to the tip, within a link Izz, Ixx, the products and the first
-// moments x and y before Iyy and the first moment z, then the armatures, masses last; so a link's
-// mass, Iyy and first moment along its axis regroup into its parent's as in the classical closed
-// forms (Khalil and Dombre), for joints about their link frame's z axis. A base parameter keeps
-// the name of its kept standard one, with R appended when others are regrouped into it (ZZ1R:
-// "link1.IzzR"); for joints about another axis the names are still valid, less classical.
+// are tried from the base link to the tip; within a link whose joint turns about its frame's z
+// axis: Izz, Ixx, the products and the first moments x and y before Iyy and the first moment z
+// (the same pattern with the axes cycled for a joint about x or y); then the armatures; masses
+// last. So a link's mass, Iyy and first moment along its axis regroup into its parent's as in
+// the classical closed forms (Khalil and Dombre). A base parameter keeps the name of its kept
+// standard one, with R appended when others are regrouped into it (ZZ1R: "link1.IzzR").
 // W theta and every figure of the dynamics are the same in both sets; num_params, theta, W and
 // parameter_names follow the chosen one. Friction (JointSpec::damping, friction) is not part of
 // M, C, G or W. Armature (JointSpec::armature, the reflected rotor inertia) adds diag(Ia) to M;
