@@ -12,6 +12,11 @@ arm:
   tip_link: tool
   gravity: [0, 0, -9.81]  # m/s^2, in base_link
   parameters: base        # the adaptive law's theta: the identifiable combinations (ilc model lists them)
+  # What to do with the URDF's <dynamics> damping and friction. ignore: the paper's plant (1) has none;
+  # simulate: in the plant only, Coulomb as friction tanh(q' / friction_smoothing), and the
+  # adaptive law does not model it. README, "Arms from URDF", compares the two.
+  friction: ignore
+  friction_smoothing: 0.01   # rad/s
 
 references:               # q_d per joint; sinusoid: offset + amplitude * f(omega t + phase), f = cos|sin
   # Around [0, 0.4, -0.9] rad, inside the URDF's limits (yaw +-2.8, shoulder +-1.9, elbow);

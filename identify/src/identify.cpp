@@ -132,6 +132,9 @@ IdentifyResult identify(const Scenario& s, const IdentifyOptions& o, const std::
     FLAGS_minloglevel = 2;
     google::InitGoogleLogging("ilc");
   });
+  if (s.arm.type == "urdf" && s.arm.friction == "simulate")
+    throw InputError("arm.friction = simulate: ilc identify has no friction parameters yet (its model is M, C, G and the "
+                     "armature); use arm.friction: ignore");
   if (s.arm.type == "urdf" && s.arm.parameters == "standard")
     throw InputError("arm.parameters = standard: the ten standard parameters per link are never all identifiable; "
                      "ilc identify needs arm.parameters: base (the default)");

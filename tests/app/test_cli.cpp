@@ -384,6 +384,13 @@ BOOST_AUTO_TEST_CASE(every_command_runs_on_a_3dof_urdf_arm) {
   BOOST_TEST(rm.code == 0, rm.output);
   BOOST_TEST(contains(rm.output, "\"num_params\": 15"), rm.output);
 
+  // with the URDF's friction simulated, identify (which has no friction model) refuses, naming it
+  std::string yf = y;
+  yf.replace(yf.find("friction: ignore"), 16, "friction: simulate");
+  Result rf = run("identify " + d.file("arm3f.yaml", yf) + " --no-compare --no-plots --out " + (d / "idf"));
+  BOOST_TEST(rf.code == 2);
+  BOOST_TEST(contains(rf.output, "arm.friction = simulate"), rf.output);
+
   Result ri = run("identify " + scenario + " --no-compare --no-plots --out " + (d / "id"));
   BOOST_TEST(ri.code == 0, ri.output);
   std::ifstream rin(d / "id/report.json");

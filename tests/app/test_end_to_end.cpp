@@ -3,10 +3,15 @@
 #define BOOST_TEST_MODULE end_to_end
 #include <boost/test/unit_test.hpp>
 
+#include "ilc/control/closed_loop.hpp"
+#include "ilc/model/urdf_chain.hpp"
 #include "ilc/sim/runner.hpp"
 #include "ilc/sim/scenario_yaml.hpp"
 
+#include <Eigen/Cholesky>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 using namespace ilc;
 
@@ -178,5 +183,53 @@ BOOST_AUTO_TEST_CASE(urdf_paper_arm_simulates_as_the_hand_written_arm) {
       }
     }
     BOOST_TEST_MESSAGE(to_string(scheme) << ": URDF vs hand-written arm, worst metric difference " << worst);
+  }
+}
+
+// arm.friction: simulate puts the URDF's <dynamics> friction into the plant and nowhere else:
+// at one (t, x), the acceleration with friction differs from the one without by exactly
+// -M^{-1} tau_f, tau_f,j = damping_j q'_j + friction_j tanh(q'_j / v_s), and the controller's
+// torque is the same (it does not know the friction).
+BOOST_AUTO_TEST_CASE(simulated_friction_enters_the_plant_only) {
+  std::ifstream in(std::string(ILC_SOURCE_DIR) + "/examples/arm_3dof/scenario.yaml");
+  std::string y((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  y.replace(y.find("file: ../urdf/arm_3dof.urdf"), 27,
+            "file: " + std::string(ILC_SOURCE_DIR) + "/examples/urdf/arm_3dof.urdf");
+  const Scenario plain = parse_scenario(y, "plain");
+  std::string yf = y;
+  yf.replace(yf.find("friction: ignore"), 16, "friction: simulate");
+  yf.replace(yf.find("friction_smoothing: 0.01"), 24, "friction_smoothing: 0.05");
+  const Scenario fric = parse_scenario(yf, "friction");
+  const auto arm0 = make_arm(plain.arm), arm1 = make_arm(fric.arm);
+  BOOST_REQUIRE(!arm0->has_friction() && arm1->has_friction());
+  ClosedLoop l0(arm0, Scheme::kErrorTracking, plain.controller, plain.disturbance, plain.time.t_h);
+  ClosedLoop l1(arm1, Scheme::kErrorTracking, fric.controller, fric.disturbance, fric.time.t_h);
+  IterationInputs it;
+  it.reference = &plain.references.set_for(0);
+  it.q0 = Vec{{0.28, 0.63, -0.66}};
+  it.dq0 = Vec{{0.01, -0.02, 0.0}};
+  it.dist_scale = Vec{{0.3, 0.6, 0.9}};
+  const LearnedSignals prev(plain.time.T, 400, arm0->num_params(), 3);
+  l0.begin_iteration(it, prev);
+  l1.begin_iteration(it, prev);
+  const double damping[3] = {0.8, 1.2, 0.6}, coulomb[3] = {0.3, 0.5, 0.2};  // arm_3dof.urdf's <dynamics>
+  const ChainSpec& spec = *plain.arm.chain;
+  for (int j = 0; j < 3; ++j) {
+    BOOST_REQUIRE_EQUAL(spec.joints[j].damping, damping[j]);
+    BOOST_REQUIRE_EQUAL(spec.joints[j].friction, coulomb[j]);
+  }
+  const double states[2][6] = {{0.3, 0.6, -0.7, 0.4, -0.9, 0.02}, {0.1, 0.8, -0.5, -1.5, 0.0, 0.3}};
+  for (const auto& x : states) {
+    l0.evaluate(0.7, x);
+    l1.evaluate(0.7, x);
+    const ClosedLoopPoint &p0 = l0.point(), &p1 = l1.point();
+    Vec tf(3);
+    for (int j = 0; j < 3; ++j) tf[j] = damping[j] * x[3 + j] + coulomb[j] * std::tanh(x[3 + j] / 0.05);
+    const Vec expected = p0.ddq - p0.M.llt().solve(tf);
+    // the same torque to the bit; accelerations to rounding of a 3x3 solve (M ~ 0.1-1 kg m^2)
+    BOOST_TEST((p1.tau == p0.tau));
+    BOOST_TEST((p1.tau_f - tf).cwiseAbs().maxCoeff() <= 1e-15);
+    BOOST_TEST((p1.ddq - expected).cwiseAbs().maxCoeff() <= 1e-11 * (1.0 + expected.cwiseAbs().maxCoeff()),
+               "ddq with friction " << p1.ddq.transpose() << " expected " << expected.transpose());
   }
 }

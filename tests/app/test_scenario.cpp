@@ -262,6 +262,15 @@ BOOST_AUTO_TEST_CASE(urdf_arm_keys_round_trip_and_friction_is_named) {
   refused("armature: [0.1, 0.2, 0.3]", "armature: [0.1, 0.2]", "arm.armature");
   refused("armature: [0.1, 0.2, 0.3]", "armature: [0.1, -0.2, 0.3]", "arm.armature[1]");
   refused("parameters: standard", "parameters: minimal", "arm.parameters");
+  refused("friction: ignore", "friction: sometimes", "arm.friction");
+  refused("friction_smoothing: 0.01", "friction_smoothing: 0", "arm.friction_smoothing");
+  const Scenario f = parse_scenario(
+      std::string(with).replace(with.find("friction: ignore"), 16, "friction: simulate"), "f.yaml");
+  BOOST_TEST(parse_scenario(scenario_to_yaml(f), "back.yaml").arm.friction == "simulate");
+  BOOST_TEST(make_arm(f.arm)->has_friction());
+  BOOST_TEST(!make_arm(s.arm)->has_friction());  // ignore, the default
+  BOOST_TEST(broken_assumptions(f)[0].find("simulated, but the plant (1) of the proof has none") != std::string::npos,
+             broken_assumptions(f)[0]);
   const auto w = broken_assumptions(s);  // yaw 0.8 / 0.3, shoulder 1.2 / 0.5, elbow: see the URDF
   BOOST_TEST(w.size() >= 2u);
   BOOST_TEST(w[0].find("joint 'yaw' has URDF <dynamics> friction") != std::string::npos, w[0]);

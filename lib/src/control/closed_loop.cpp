@@ -24,6 +24,8 @@ ClosedLoop::ClosedLoop(std::shared_ptr<const Manipulator> model, Scheme scheme,
   for (Vec* v : {&p_.theta_prev, &p_.thetahat, &p_.theta}) v->setZero(m_);
   p_.M.setZero(n_, n_);
   p_.cdq.setZero(n_);
+  p_.tau_f.setZero(n_);
+  friction_ = model_->has_friction();
   p_.W.setZero(n_, m_);
 }
 
@@ -98,6 +100,10 @@ void ClosedLoop::evaluate(double t, const double* x) {
 
   // (1): q'' = M^{-1} (tau + d - C q' - G)
   rhs_acc_ = p.tau + p.dist - p.G - p.cdq;
+  if (friction_) {  // the plant's friction, which the controller does not know
+    model_->friction(p.dq, p.tau_f);
+    rhs_acc_ -= p.tau_f;
+  }
   llt_.compute(p.M);
   p.ddq = llt_.solve(rhs_acc_);
   cached_ = true;

@@ -238,6 +238,16 @@ SerialChain::SerialChain(ChainSpec spec, std::string name, Parameters parameters
     armature_ = armature_ || a > 0.0;
   }
   armature_ = armature_ || spec_.armature_parameters;
+  if (spec_.simulate_friction) {
+    if (!(std::isfinite(spec_.friction_smoothing) && spec_.friction_smoothing > 0.0))
+      throw InputError("serial chain '" + name_ + "': friction smoothing must be finite and > 0");
+    for (const JointSpec& j : spec_.joints) {
+      if (!(std::isfinite(j.damping) && j.damping >= 0.0 && std::isfinite(j.friction) && j.friction >= 0.0))
+        throw InputError("serial chain '" + name_ + "': joint '" + j.name +
+                         "' <dynamics>: damping and friction must be finite and >= 0");
+      friction_ = friction_ || j.damping > 0.0 || j.friction > 0.0;
+    }
+  }
   theta_s_.resize(P * n_ + (armature_ ? n_ : 0));
   for (int i = 0; i < n_; ++i) {
     const JointSpec& js = spec_.joints[i];
@@ -427,6 +437,13 @@ void SerialChain::regressor_partials(const Vec& q, const Vec& dq, const Vec& v, 
   for (int i = 0; i < n_; ++i)
     for (int k = 0; k < n_; ++k)
       Yq(i, k) = y[i].derivatives().size() > 0 ? y[i].derivatives()[k] : 0.0;
+}
+
+void SerialChain::friction(const Vec& dq, Vec& tau_f) const {
+  for (int i = 0; i < n_; ++i) {
+    const JointSpec& j = spec_.joints[i];
+    tau_f[i] = friction_ ? j.damping * dq[i] + j.friction * std::tanh(dq[i] / spec_.friction_smoothing) : 0.0;
+  }
 }
 
 std::vector<std::string> SerialChain::joint_names() const {

@@ -138,6 +138,9 @@ void validate(const Scenario& s) {
   if (s.arm.type == "urdf") {
     if (!s.arm.chain) throw InputError("scenario: arm.file: the URDF chain was not loaded");
     for (int i = 0; i < 3; ++i) finite("arm.gravity[" + std::to_string(i) + "]", s.arm.gravity[i]);
+    if (s.arm.friction != "ignore" && s.arm.friction != "simulate")
+      throw InputError("scenario: arm.friction = " + s.arm.friction + ": must be ignore or simulate");
+    positive("arm.friction_smoothing", s.arm.friction_smoothing);
     if (s.arm.parameters != "base" && s.arm.parameters != "standard")
       throw InputError("scenario: arm.parameters = " + s.arm.parameters + ": must be base or standard");
     if (s.arm.armature.size() != 0) {
@@ -299,12 +302,19 @@ void validate(const Scenario& s) {
 std::vector<std::string> broken_assumptions(const Scenario& s) {
   std::vector<std::string> out;
   const Gains& g = s.controller.gains;
-  if (s.arm.chain)  // the plant (1) has no friction term: say so rather than drop it silently
+  if (s.arm.chain)  // (1) has no friction: say what happens to the URDF's rather than stay silent
     for (const JointSpec& j : s.arm.chain->joints)
-      if (j.damping != 0.0 || j.friction != 0.0)
-        out.push_back("joint '" + j.name + "' has URDF <dynamics> friction (damping " + std::to_string(j.damping) +
-                      ", friction " + std::to_string(j.friction) +
-                      "): the plant (1) has no friction term, so it is not simulated");
+      if (j.damping != 0.0 || j.friction != 0.0) {
+        std::string v;
+        append_number(v, j.damping);
+        v += ", friction ";
+        append_number(v, j.friction);
+        out.push_back("joint '" + j.name + "' has URDF <dynamics> friction (damping " + v +
+                      (s.arm.friction == "simulate"
+                           ? "): simulated, but the plant (1) of the proof has none and the adaptive law does "
+                             "not model it"
+                           : "): not simulated, as in the plant (1) (arm.friction: simulate includes it)"));
+      }
   const auto arm = make_arm(s.arm);
   const Vec theta = arm->theta();
   const std::vector<std::string> names = arm->parameter_names();
@@ -333,6 +343,8 @@ std::shared_ptr<const Manipulator> make_arm(const ArmSpec& spec) {
     for (Eigen::Index i = 0; i < spec.armature.size() && i < c.dof(); ++i)
       c.joints[i].armature = spec.armature[i];
     c.armature_parameters = spec.armature.size() > 0;
+    c.simulate_friction = spec.friction == "simulate";
+    c.friction_smoothing = spec.friction_smoothing;
     return std::make_shared<SerialChain>(std::move(c), "urdf:" + spec.tip_link,
                                          spec.parameters == "standard"
                                              ? SerialChain::Parameters::kStandard

@@ -267,7 +267,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
     const Field arm = top.at("arm");
     s.arm.type = arm.at("type").choice({"planar_2link", "urdf"});
     if (s.arm.type == "urdf") {
-      arm.map_with({"type", "file", "base_link", "tip_link", "gravity", "parameters", "armature"});
+      arm.map_with({"type", "file", "base_link", "tip_link", "gravity", "parameters", "armature", "friction",
+                    "friction_smoothing"});
       std::filesystem::path file = arm.at("file").str();
       // relative to the scenario file's folder when the scenario came from a file (load_scenario_file
       // passes its path as the source); the embedded scenario has no folder: the working directory
@@ -283,6 +284,8 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
       }
       if (arm.has("parameters")) s.arm.parameters = arm.at("parameters").choice({"base", "standard"});
       if (arm.has("armature")) s.arm.armature = arm.at("armature").vec();
+      if (arm.has("friction")) s.arm.friction = arm.at("friction").choice({"ignore", "simulate"});
+      if (arm.has("friction_smoothing")) s.arm.friction_smoothing = arm.at("friction_smoothing").num();
       try {
         s.arm.chain = std::make_shared<const ChainSpec>(load_urdf_chain(s.arm.urdf_file, s.arm.base_link, s.arm.tip_link));
       } catch (const InputError& e) {
@@ -443,6 +446,8 @@ std::string scenario_to_yaml(const Scenario& s, const std::string& comment) {
     r["arm"]["gravity"] = seq(s.arm.gravity);
     r["arm"]["parameters"] = s.arm.parameters;
     if (s.arm.armature.size() > 0) r["arm"]["armature"] = seq(s.arm.armature);
+    r["arm"]["friction"] = s.arm.friction;
+    r["arm"]["friction_smoothing"] = s.arm.friction_smoothing;
   } else {
     r["arm"]["m1"] = a.m1;
     r["arm"]["m2"] = a.m2;

@@ -66,6 +66,7 @@ struct ClosedLoopPoint {
   Vec tau, dist;
   Mat M, W;
   Vec cdq;  // C(q, q') q'
+  Vec tau_f;  // the plant's joint friction (zero for a model without)
   Vec G;
 };
 
@@ -116,6 +117,7 @@ class ClosedLoop final : public OdeSystem {
   Vec qs_, dqs_, ddqs_, rhs_acc_;
   Eigen::LLT<Mat> llt_;
   bool cached_ = false;
+  bool friction_ = false;  // model_->has_friction()
 };
 
 }  // namespace ilc

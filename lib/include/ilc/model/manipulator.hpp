@@ -35,6 +35,12 @@ class Manipulator {
   virtual void regressor(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
                          Mat& W) const = 0;
 
+  // Joint friction the plant feels, tau_f(q'), on the left of (1): M q'' + C q' + G + tau_f =
+  // tau + d. It is not in Property 2's W: the adaptive law does not model it, so it acts as an
+  // unmodelled, state-dependent disturbance. Default: none.
+  virtual bool has_friction() const { return false; }
+  virtual void friction(const Vec& dq, Vec& tau_f) const { (void)dq; tau_f.setZero(); }
+
   // The partial derivatives of y = W(q, q', v, v') theta (n x n each) for any theta (m): the
   // sensitivity equations of the identification plant need them. Models provide them exactly
   // (analytic or automatic differentiation); the default throws InputError naming the model.

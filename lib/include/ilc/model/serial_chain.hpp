@@ -83,6 +83,12 @@ class SerialChain final : public Manipulator {
   void regressor_partials(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
                           const Vec& theta, Mat& Yq, Mat& Ydq, Mat& Yv, Mat& Ydv) const override;
 
+  // With ChainSpec::simulate_friction: tau_f,j = damping_j q'_j + friction_j tanh(q'_j / v_s)
+  // (URDF <dynamics damping friction>; v_s = ChainSpec::friction_smoothing, so the plant stays
+  // smooth for the integrator).
+  bool has_friction() const override { return friction_; }
+  void friction(const Vec& dq, Vec& tau_f) const override;
+
   Parameters parameters() const { return parameters_; }
   // The standard set (10 n, plus n armatures) whatever the chosen set: values, names "<link>.<m|mcx|..|Izz>", the
   // regressor, and the reduction to the base set.
@@ -118,6 +124,7 @@ class SerialChain final : public Manipulator {
   Parameters parameters_;
   std::array<LinkParams, kMaxDof> inertia_;        // the true links, for M, C and G
   bool armature_ = false;                          // any joint with armature > 0
+  bool friction_ = false;                          // simulated, and some joint has it
   std::array<double, kMaxDof> Ia_{};               // per joint
   Vec theta_s_;                                    // standard parameters, 10 n (+ n)
   BaseParameters base_;

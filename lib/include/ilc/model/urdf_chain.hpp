@@ -57,6 +57,10 @@ struct ChainSpec {
   // The standard parameters include the n armatures even where they are 0 (to identify or
   // learn rotor inertias not known beforehand); otherwise only when some joint has one.
   bool armature_parameters = false;
+  // Simulate the joints' <dynamics> friction in the plant (SerialChain::friction), with the
+  // Coulomb term smoothed as friction tanh(q' / friction_smoothing) (rad/s or m/s).
+  bool simulate_friction = false;
+  double friction_smoothing = 0.01;
 
   int dof() const { return static_cast<int>(joints.size()); }
 };

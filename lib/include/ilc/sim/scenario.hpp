@@ -33,6 +33,8 @@ struct ArmSpec {
   Eigen::Vector3d gravity{0.0, 0.0, -9.81};  // m/s^2, in the base frame
   std::string parameters = "base";           // the adaptive law's theta: base | standard
   Vec armature;                              // reflected rotor inertia per joint; empty: none
+  std::string friction = "ignore";           // the URDF's <dynamics> friction: ignore | simulate
+  double friction_smoothing = 0.01;          // rad/s: Coulomb friction as tanh(q' / this)
   std::shared_ptr<const ChainSpec> chain;
 };
 
