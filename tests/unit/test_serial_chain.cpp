@@ -1,6 +1,9 @@
 // SerialChain and the URDF loader: the 2-link URDF against the hand-written Planar2Link,
 // Property 1 and Property 2 at random states, mass_dot against a central difference, M, G and
-// C q' against Orocos KDL built from the same URDF, and every refused URDF naming its element.
+// C q' against Orocos KDL built from the same URDF, the recursive algorithms against the older
+// energy-based implementation (reference_chain.hpp), the base parameters (closed form, fresh
+// states, a known stack), armature, the regressor partials, dynamics() against the separate
+// calls, and every refused URDF naming its element.
 #define BOOST_TEST_MODULE test_serial_chain
 #include <algorithm>
 #include <cmath>
