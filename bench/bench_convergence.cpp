@@ -21,14 +21,14 @@ const Scheme kSchemes[] = {Scheme::kErrorTracking, Scheme::kInitialRectifying};
 
 std::vector<std::string> metric_names(int n) {
   std::vector<std::string> m{"J"};
-  for (const char* c : {"max|q~_", "max|dq~_", "max|tau_"})
+  for (const char* c : {"max|q~_", "max|dq~_", "max|tau_", "peak|tau_"})
     for (int j = 1; j <= n; ++j) m.push_back(c + std::to_string(j) + "|");
   return m;
 }
 
 std::vector<double> metrics(const IterationRecord& r) {
   std::vector<double> v{r.J};
-  for (const Vec* x : {&r.max_abs_q_err, &r.max_abs_dq_err, &r.max_abs_tau})
+  for (const Vec* x : {&r.max_abs_q_err, &r.max_abs_dq_err, &r.max_abs_tau, &r.peak_abs_tau})
     v.insert(v.end(), x->data(), x->data() + x->size());
   return v;
 }

@@ -343,3 +343,52 @@ BOOST_AUTO_TEST_CASE(rk4_plant_reports_blow_up) {
     return std::string(e.what()).find("non-finite") != std::string::npos;
   });
 }
+
+// The between-grid sampler: called only at step ends strictly between grid points, in time
+// order, with the solution there (against the exact one); never on a grid that is finer than
+// the steps; and the RK4 plant calls it at its substeps inside each grid interval.
+BOOST_AUTO_TEST_CASE(steps_between_grid_points_are_sampled_with_the_solution) {
+  Oscillator osc(0.1, 20.0);  // 3.2 Hz: on a 0.5 s grid every step is shorter than the interval
+  const std::vector<double> x0{1.0, 0.0};
+  auto check = [&](ilc::Plant& plant, const std::vector<double>& grid, double tol, int& calls, double t_max = 1e9) {
+    double last = grid.front();
+    size_t g = 1;
+    const ilc::Plant::StepSampler between = [&](double t, const double* x) {
+      ++calls;
+      BOOST_CHECK(t > last);  // in time order
+      BOOST_CHECK(t <= t_max);
+      last = t;
+      while (g < grid.size() && grid[g] < t) ++g;
+      BOOST_CHECK(g < grid.size() && t < grid[g] && t > grid[g - 1]);  // strictly between grid points
+      double e[2], q[3];
+      osc.exact(grid.front(), x0[0], x0[1], t, e, q);
+      ILC_CHECK_ABS("x(" << t << ")", x[0], e[0], tol);
+      ILC_CHECK_ABS("v(" << t << ")", x[1], e[1], 20.0 * tol);
+    };
+    plant.integrate(osc, x0.data(), grid, [](int, double, const double*, const double*) {}, true, &between);
+  };
+  std::vector<double> coarse;
+  for (int i = 0; i <= 4; ++i) coarse.push_back(0.5 * i);
+  ilc::CvodesPlant cv(2, 3, tight());
+  int calls = 0;
+  check(cv, coarse, kTolSolution, calls);
+  BOOST_TEST(calls > 100);  // hundreds of steps, all inside the 4 intervals
+  BOOST_TEST_MESSAGE("CVODES: " << calls << " step ends between 5 grid points, " << cv.stats().steps << " steps");
+  // a grid finer than the steps: only the solver's short start-up steps (it begins at about
+  // 1e-6 s and grows) are shorter than the 0.1 ms intervals
+  std::vector<double> fine;
+  for (int i = 0; i <= 20000; ++i) fine.push_back(2.0 * i / 20000);
+  int fine_calls = 0;
+  check(cv, fine, kTolSolution, fine_calls, 0.01);
+  BOOST_TEST(fine_calls < calls / 20);
+  BOOST_TEST_MESSAGE("CVODES on a 0.1 ms grid: " << fine_calls << " step ends between grid points, "
+                                                   << cv.stats().steps << " steps");
+  ilc::SolverOptions o;
+  o.method = ilc::SolverOptions::Method::kRk4;
+  o.rk4_step = 1e-3;
+  ilc::Rk4Plant rk(2, 3, o);
+  int rk_calls = 0;
+  // RK4 at h = 1 ms on w = 20: global error about (T / h) (w h)^5 / 120 = 5e-8 (measured 1e-9)
+  check(rk, coarse, 1e-7, rk_calls);
+  BOOST_TEST(rk_calls == 4 * 499);  // 500 substeps per interval, the last one on the grid point
+}

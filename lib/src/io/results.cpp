@@ -86,7 +86,7 @@ std::string iterations_csv(const std::vector<RunResult>& runs, int n) {
   for (const char* c : {"max_abs_q_err_", "max_abs_dq_err_", "max_abs_tau_"})
     for (int j = 1; j <= n; ++j) os += "," + std::string(c) + std::to_string(j);
   os += ",steps,rhs_evals";
-  for (const char* c : {"max_abs_s_", "rms_q_err_", "rms_dq_err_", "rms_tau_", "max_tau_rate_"})
+  for (const char* c : {"max_abs_s_", "rms_q_err_", "rms_dq_err_", "rms_tau_", "max_tau_rate_", "peak_abs_tau_"})
     for (int j = 1; j <= n; ++j) os += "," + std::string(c) + std::to_string(j);
   os += ",max_abs_theta,max_dhat,ise_q,err_test_fails,nonlin_iters,nonlin_conv_fails,"
         "jac_evals,rhs_evals_jac,wall_seconds\n";
@@ -102,7 +102,7 @@ std::string iterations_csv(const std::vector<RunResult>& runs, int n) {
         for (int j = 0; j < n; ++j) num((*v)[j]);
       num(r.stats.steps);
       num(r.stats.rhs_evals);
-      for (const Vec* v : {&r.max_abs_s, &r.rms_q_err, &r.rms_dq_err, &r.rms_tau, &r.max_tau_rate})
+      for (const Vec* v : {&r.max_abs_s, &r.rms_q_err, &r.rms_dq_err, &r.rms_tau, &r.max_tau_rate, &r.peak_abs_tau})
         for (int j = 0; j < n; ++j) num((*v)[j]);
       num(r.max_abs_theta);
       num(r.max_dhat);

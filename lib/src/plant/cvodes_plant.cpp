@@ -186,7 +186,7 @@ CvodesPlant::CvodesPlant(CvodesPlant&&) noexcept = default;
 CvodesPlant& CvodesPlant::operator=(CvodesPlant&&) noexcept = default;
 
 void CvodesPlant::integrate(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
-                            const Sampler& sample, bool quad_every_point) {
+                            const Sampler& sample, bool quad_every_point, const StepSampler* between) {
   Impl& d = *impl_;
   if (sys.state_dim() != d.nx || sys.quad_dim() != d.nq)
     throw SolverError("CvodesPlant: system dimensions differ from the plant's");
@@ -222,6 +222,13 @@ void CvodesPlant::integrate(OdeSystem& sys, const double* x0, const std::vector<
         std::chrono::steady_clock::now() > d.deadline)
       throw SolverError("wall-time cap exceeded at t = " + std::to_string(t) + " of " +
                         std::to_string(tend));
+    // A step shorter than the grid interval it ends in, ending between grid points.
+    if (between && next < n && t < grid[static_cast<size_t>(next)]) {
+      double h = 0.0;
+      d.check(CVodeGetLastStep(mem, &h), "CVodeGetLastStep", t);
+      if (h < grid[static_cast<size_t>(next)] - grid[static_cast<size_t>(next - 1)])
+        (*between)(t, N_VGetArrayPointer(d.y.get()));
+    }
     // Every grid point this step passed lies in [t - hlast, t], where dense output is valid.
     while (next < n && grid[static_cast<size_t>(next)] <= t) {
       const double ti = grid[static_cast<size_t>(next)];

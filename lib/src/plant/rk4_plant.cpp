@@ -19,7 +19,7 @@ Rk4Plant::Rk4Plant(int state_dim, int quad_dim, const SolverOptions& options)
 }
 
 void Rk4Plant::integrate(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
-                         const Sampler& sample, bool quad_every_point) {
+                         const Sampler& sample, bool quad_every_point, const StepSampler* between) {
   if (sys.state_dim() != nx_ || sys.quad_dim() != nq_)
     throw SolverError("Rk4Plant: system dimensions differ from the plant's");
   if (grid.size() < 2) throw SolverError("Rk4Plant: the grid needs at least two points");
@@ -52,6 +52,7 @@ void Rk4Plant::integrate(OdeSystem& sys, const double* x0, const std::vector<dou
       if (++stats_.steps > opt_.max_steps)
         throw SolverError("RK4 took more than solver.max_steps = " + std::to_string(opt_.max_steps) +
                           " steps and reached only t = " + std::to_string(t + h));
+      if (between && j + 1 < m) (*between)(t + h, x_.data());  // a substep inside the interval
     }
     for (int c = 0; c < nx_; ++c)
       if (!std::isfinite(x_[c])) throw SolverError("RK4: the state became non-finite at t = " + std::to_string(t1));

@@ -72,6 +72,7 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
   rec.max_abs_dq_err.setZero(n);
   rec.max_abs_s.setZero(n);
   rec.max_abs_tau.setZero(n);
+  rec.peak_abs_tau.setZero(n);
   rec.rms_q_err.setZero(n);
   rec.rms_dq_err.setZero(n);
   rec.rms_tau.setZero(n);
@@ -94,6 +95,13 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
   std::copy(rec.q0.data(), rec.q0.data() + n, x0.begin());
   std::copy(rec.dq0.data(), rec.dq0.data() + n, x0.begin() + n);
 
+  // Between grid points, where the solver steps finer than the grid: the torque's peak only.
+  const Plant::StepSampler between = [&](double t, const double* x) {
+    for (int c = 0; c < 2 * n; ++c)
+      if (!std::isfinite(x[c])) return;  // the grid sampler reports it
+    loop_.evaluate(t, x);
+    rec.peak_abs_tau = rec.peak_abs_tau.cwiseMax(loop_.point().tau.cwiseAbs());
+  };
   plant_->integrate(loop_, x0.data(), grid_, [&](int i, double t, const double* x, const double* q) {
     for (int c = 0; c < 2 * n; ++c)
       if (!std::isfinite(x[c]))
@@ -109,6 +117,7 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
     rec.J = std::max(rec.J, p.s_phi.norm());
     rec.max_abs_s = rec.max_abs_s.cwiseMax(p.s.cwiseAbs());
     rec.max_abs_tau = rec.max_abs_tau.cwiseMax(p.tau.cwiseAbs());
+    rec.peak_abs_tau = rec.peak_abs_tau.cwiseMax(p.tau.cwiseAbs());
     rec.rms_tau += p.tau.cwiseAbs2();
     if (i > 0) rec.max_tau_rate = rec.max_tau_rate.cwiseMax((p.tau - tau_prev).cwiseAbs() / (t - t_prev));
     tau_prev = p.tau;
@@ -154,7 +163,7 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
       put(p.dist);
       put(p.theta);
     }
-  }, opt_.keep_lyapunov);
+  }, opt_.keep_lyapunov, &between);
   std::swap(prev_, next_);
   rec.rms_tau = (rec.rms_tau / rows).cwiseSqrt();
   rec.rms_q_err = (rec.rms_q_err / std::max(rows_th, 1)).cwiseSqrt();

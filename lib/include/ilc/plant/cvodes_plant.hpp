@@ -36,12 +36,17 @@ class Plant {
  public:
   // sample(i, t_i, x(t_i), q(t_i)) is called once for every grid point, in order.
   using Sampler = std::function<void(int, double, const double*, const double*)>;
+  // between(t, x(t)) is called at the end of every internal step shorter than the grid interval
+  // it ends in, when t is not a grid point: where the solution moves faster than the grid
+  // resolves (e.g. the t = 0+ layer), so that a peak between grid points is seen.
+  using StepSampler = std::function<void(double, const double*)>;
   virtual ~Plant() = default;
   // Integrates sys from x0 at grid.front() to grid.back(); quadratures start at 0 and are
   // passed to sample() at every grid point, or, with quad_every_point false, only at the last
   // one (nullptr before). Throws SolverError on any failure.
   virtual void integrate(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
-                         const Sampler& sample, bool quad_every_point = true) = 0;
+                         const Sampler& sample, bool quad_every_point = true,
+                         const StepSampler* between = nullptr) = 0;
   virtual SolverStats stats() const = 0;  // of the last integrate()
   // A wall-clock deadline: integrate() throws SolverError once a step ends after it. Default: none.
   virtual void set_deadline(std::chrono::steady_clock::time_point deadline) = 0;
@@ -64,7 +69,8 @@ class CvodesPlant : public Plant {
 
   // Dense output of the quadratures costs as much as of the state: hence quad_every_point.
   void integrate(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
-                 const Sampler& sample, bool quad_every_point = true) override;
+                 const Sampler& sample, bool quad_every_point = true,
+                 const StepSampler* between = nullptr) override;
 
   // sample(i, t_i, x(t_i), S(t_i)) with S column-major, state_dim x sens_dim.
   using SensSampler = std::function<void(int, double, const double*, const double*)>;

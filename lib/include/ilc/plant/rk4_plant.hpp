@@ -15,7 +15,8 @@ class Rk4Plant : public Plant {
  public:
   Rk4Plant(int state_dim, int quad_dim, const SolverOptions& options);
   void integrate(OdeSystem& sys, const double* x0, const std::vector<double>& grid,
-                 const Sampler& sample, bool quad_every_point = true) override;
+                 const Sampler& sample, bool quad_every_point = true,
+                 const StepSampler* between = nullptr) override;
   SolverStats stats() const override { return stats_; }
   void set_deadline(std::chrono::steady_clock::time_point deadline) override { deadline_ = deadline; }
 

@@ -30,7 +30,10 @@ struct IterationRecord {
   double J = 0.0;                  // max_t |s_phi_k(t)| (Euclidean), on the grid
   Vec max_abs_q_err, max_abs_dq_err;  // per joint, max |q~|, |dq~| on [t_h, T]
   Vec max_abs_s;                   // per joint, max |s| on [0, T] (claim (35))
-  Vec max_abs_tau;                 // per joint, max |tau| on [0, T]
+  Vec max_abs_tau;                 // per joint, max |tau| on [0, T], over the grid points
+  // per joint, max |tau| over the grid points and the ends of the solver's steps between them
+  // where it steps finer than the grid: the peak a grid misses in a fast transient (t = 0+)
+  Vec peak_abs_tau;
   Vec rms_q_err, rms_dq_err;       // per joint, RMS of q~, dq~ over the grid points in [t_h, T]
   double max_norm_q_err = 0.0;     // max ||q~(t)|| (Euclidean) on [t_h, T]
   double max_norm_dq_err = 0.0;    // max ||dq~(t)|| on [t_h, T]
