@@ -77,14 +77,14 @@ int model(const ModelOptions& o) {
       // theta_b[i] = theta_s[kept[i]] + sum_d K(i, d) theta_s[dependent[d]]
       const BaseParameters& bp = chain->base();
       const Vec tb = bp.to_base(chain->standard_theta());
+      const std::vector<std::string> base_names = chain->base_names();
       json list = json::array();
       for (int i = 0; i < bp.size(); ++i) {
         json plus = json::array();  // [standard name, coefficient], in the standard order
         for (size_t d = 0; d < bp.dependent.size(); ++d)
           if (bp.K(i, static_cast<Eigen::Index>(d)) != 0.0)
             plus.push_back({names[bp.dependent[d]], bp.K(i, static_cast<Eigen::Index>(d))});
-        // named as SerialChain::parameter_names names them: R when it regroups others
-        list.push_back({{"name", names[bp.kept[i]] + (plus.empty() ? "" : "R")},
+        list.push_back({{"name", base_names[static_cast<size_t>(i)]},
                         {"standard", names[bp.kept[i]]}, {"value", tb[i]}, {"plus", plus}});
       }
       out["base"] = {{"parameters", list},

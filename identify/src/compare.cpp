@@ -166,6 +166,7 @@ std::string write_comparison(const std::string& dir_name, const Comparison& c, c
                            "): theta_k on [t_h, T], mean and spread'; set xlabel 'iteration k'; "
                            "set ylabel 'theta_i'; set key outside; plot ";
     for (const LearnedTheta& l : c.draws.front().cold.learned) {
+      if (m > 6) break;  // plotted as one relative distance below
       ld += std::to_string(l.k);
       for (int i = 0; i < m; ++i) ld += " " + num(l.mean[i]) + " " + num(l.spread[i]);
       ld += "\n";

@@ -151,8 +151,9 @@ void armature_columns(int n, const double* dv, Out& W) {
 }
 
 // Composite-rigid-body algorithm: M(i, j) = S_j^T X..X Ic_i S_i, Ic_i the inertia of links
-// i..n-1 about link i's origin.
-void crba(const Joints& joints, const Links& links, const Frames<double>& X, int n, Mat& M) {
+// i..n-1 about link i's origin; plus diag(Ia) when armatures are given.
+void crba(const Joints& joints, const Links& links, const Frames<double>& X, int n, Mat& M,
+          const double* Ia = nullptr) {
   Links Ic = links;
   for (int i = n - 1; i > 0; --i) add_to_parent(X[i], Ic[i], Ic[i - 1]);
   for (int i = 0; i < n; ++i) {
@@ -163,6 +164,23 @@ void crba(const Joints& joints, const Links& links, const Frames<double>& X, int
       M(k - 1, i) = M(i, k - 1) = joint_force<double>(joints[k - 1], F);
     }
   }
+  for (int i = 0; Ia && i < n; ++i) M(i, i) += Ia[i];
+}
+
+// W in the chain's parameter set from the link frames: the standard columns (with the
+// armatures' when `armature`), or, given the base set, its kept columns.
+void regressor_in_set(const Joints& joints, const Frames<double>& X, int n, const Vec& dq, const Vec& v,
+                      const Vec& dv, const Eigen::Vector3d& g, bool armature, int standard_size,
+                      const BaseParameters* base, Mat& W) {
+  if (!base) {
+    standard_regressor_into(joints, X, n, dq.data(), v.data(), dv.data(), g, W);
+    if (armature) armature_columns(n, dv.data(), W);
+    return;
+  }
+  WStd Ws(n, standard_size);
+  standard_regressor_into(joints, X, n, dq.data(), v.data(), dv.data(), g, Ws);
+  if (armature) armature_columns(n, dv.data(), Ws);
+  for (int b = 0; b < base->size(); ++b) W.col(b) = Ws.col(base->kept[b]);
 }
 
 // C(q, q') column by column: C e_k is the Newton-Euler pass with v = e_k, v' = 0, no gravity.
@@ -315,13 +333,16 @@ std::vector<std::string> SerialChain::standard_names() const {
 }
 
 // A base parameter that regroups others is marked R, as in Khalil's ZZ1R.
-std::vector<std::string> SerialChain::parameter_names() const {
+std::vector<std::string> SerialChain::base_names() const {
   const std::vector<std::string> s = standard_names();
-  if (parameters_ == Parameters::kStandard) return s;
   std::vector<std::string> v;
   for (int b = 0; b < base_.size(); ++b)
     v.push_back(s[base_.kept[b]] + (base_.K.row(b).cwiseAbs().maxCoeff() > 0.0 ? "R" : ""));
   return v;
+}
+
+std::vector<std::string> SerialChain::parameter_names() const {
+  return parameters_ == Parameters::kStandard ? standard_names() : base_names();
 }
 
 void SerialChain::link_pose(const Vec& q, int i, Eigen::Matrix3d& R, Eigen::Vector3d& p) const {
@@ -342,8 +363,7 @@ void SerialChain::link_pose(const Vec& q, int i, Eigen::Matrix3d& R, Eigen::Vect
 void SerialChain::mass(const Vec& q, Mat& M) const {
   Frames<double> X;
   link_frames(joints_, n_, q.data(), X);
-  crba(joints_, inertia_, X, n_, M);
-  for (int i = 0; i < n_; ++i) M(i, i) += Ia_[i];
+  crba(joints_, inertia_, X, n_, M, Ia_.data());
 }
 
 // Property 1 with the Christoffel form: Mdot - 2C skew and Mdot symmetric give Mdot = C + C^T.
@@ -372,39 +392,27 @@ void SerialChain::standard_regressor(const Vec& q, const Vec& dq, const Vec& v, 
                                      Mat& W) const {
   Frames<double> X;
   link_frames(joints_, n_, q.data(), X);
-  standard_regressor_into(joints_, X, n_, dq.data(), v.data(), dv.data(), spec_.gravity, W);
-  if (armature_) armature_columns(n_, dv.data(), W);
+  regressor_in_set(joints_, X, n_, dq, v, dv, spec_.gravity, armature_, 0, nullptr, W);
 }
 
 void SerialChain::regressor(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
                             Mat& W) const {
-  if (parameters_ == Parameters::kStandard) return standard_regressor(q, dq, v, dv, W);
   Frames<double> X;
   link_frames(joints_, n_, q.data(), X);
-  WStd Ws(n_, theta_s_.size());
-  standard_regressor_into(joints_, X, n_, dq.data(), v.data(), dv.data(), spec_.gravity, Ws);
-  if (armature_) armature_columns(n_, dv.data(), Ws);
-  for (int b = 0; b < base_.size(); ++b) W.col(b) = Ws.col(base_.kept[b]);
+  regressor_in_set(joints_, X, n_, dq, v, dv, spec_.gravity, armature_, static_cast<int>(theta_s_.size()),
+                   parameters_ == Parameters::kBase ? &base_ : nullptr, W);
 }
 
 void SerialChain::dynamics(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv, Mat& M,
                            Vec& cdq, Vec& G, Mat& W) const {
   Frames<double> X;
   link_frames(joints_, n_, q.data(), X);
-  crba(joints_, inertia_, X, n_, M);
-  for (int i = 0; i < n_; ++i) M(i, i) += Ia_[i];
+  crba(joints_, inertia_, X, n_, M, Ia_.data());
   const double zero[N] = {};
   newton_euler(joints_, inertia_, X, n_, dq.data(), dq.data(), zero, nullptr, cdq.data());
   newton_euler(joints_, inertia_, X, n_, zero, zero, zero, &spec_.gravity, G.data());
-  if (parameters_ == Parameters::kStandard) {
-    standard_regressor_into(joints_, X, n_, dq.data(), v.data(), dv.data(), spec_.gravity, W);
-    if (armature_) armature_columns(n_, dv.data(), W);
-    return;
-  }
-  WStd Ws(n_, theta_s_.size());
-  standard_regressor_into(joints_, X, n_, dq.data(), v.data(), dv.data(), spec_.gravity, Ws);
-  if (armature_) armature_columns(n_, dv.data(), Ws);
-  for (int b = 0; b < base_.size(); ++b) W.col(b) = Ws.col(base_.kept[b]);
+  regressor_in_set(joints_, X, n_, dq, v, dv, spec_.gravity, armature_, static_cast<int>(theta_s_.size()),
+                   parameters_ == Parameters::kBase ? &base_ : nullptr, W);
 }
 
 void SerialChain::regressor_partials(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
@@ -420,8 +428,7 @@ void SerialChain::regressor_partials(const Vec& q, const Vec& dq, const Vec& v, 
   const Links L = links_from(th, n_);
   Frames<double> X;
   link_frames(joints_, n_, q.data(), X);
-  crba(joints_, L, X, n_, Ydv);                        // d/dv' (M v') = M
-  for (int i = 0; armature_ && i < n_; ++i) Ydv(i, i) += th[P * n_ + i];
+  crba(joints_, L, X, n_, Ydv, armature_ ? th + P * n_ : nullptr);  // d/dv' (M v') = M
   coriolis_matrix(joints_, L, X, n_, dq.data(), Yv);   // d/dv (C(q, q') v) = C(q, q')
   coriolis_matrix(joints_, L, X, n_, v.data(), Ydq);   // d/dq' (C(q, q') v) = C(q, v)
   AD qa[N], dqa[N], va[N], dva[N], y[N];

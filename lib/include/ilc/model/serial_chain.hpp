@@ -94,6 +94,7 @@ class SerialChain final : public Manipulator {
   // regressor, and the reduction to the base set.
   Vec standard_theta() const { return theta_s_; }
   std::vector<std::string> standard_names() const;
+  std::vector<std::string> base_names() const;  // whatever the chosen set; R when regrouping
   void standard_regressor(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
                           Mat& W) const;
   const BaseParameters& base() const { return base_; }
