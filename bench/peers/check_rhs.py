@@ -27,6 +27,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 DEFAULT_CSV = os.path.join(ROOT, "tests", "data", "closed_loop_rhs_vectors.csv")
 SCENARIO = os.path.join(ROOT, "examples", "paper_2link", "scenario.yaml")
 N_GRID = 4000  # learned-signal grid on [0, T]; the stored signals are affine, so any N works
+# (PCHIP reproduces affine samples exactly: every slope is the common difference quotient)
 
 # Tolerance on the mixed error |peer - data| / (1 + |data|), per column group. Why:
 # - SMOOTH = 1e-12: references, tracked trajectory, z, dz, s, s_phi, d*, dhat, M, d, v, v' are
@@ -102,10 +103,11 @@ def evaluate_row(base, row):
     parity = int(row["parity"])
     r = np.array([row[f"r{i}"] for i in range(1, 7)])
     T = scn["T"]
-    ti = T * np.arange(N_GRID + 1, dtype=float) / N_GRID
-    theta_grid = np.stack([row[f"pth{i}_0"] + row[f"pth{i}_1"] * ti for i in (1, 2, 3)], axis=-1)
-    d_grid = np.stack([row[f"pd{j}_0"] + row[f"pd{j}_1"] * ti for j in (1, 2)], axis=-1)
-    it = peer.Iteration(scn, scheme, parity, r, (theta_grid, d_grid))  # k = parity picks (46)-(47)
+    ti = peer.learned_nodes(T, N_GRID, scn["layer_levels"])  # t = 0, the t = 0+ layer, the grid
+    theta = np.stack([row[f"pth{i}_0"] + row[f"pth{i}_1"] * ti for i in (1, 2, 3)], axis=-1)
+    d = np.stack([row[f"pd{j}_0"] + row[f"pd{j}_1"] * ti for j in (1, 2)], axis=-1)
+    learned = peer.LearnedSignals(ti, theta, d)
+    it = peer.Iteration(scn, scheme, parity, r, learned)  # k = parity picks (46)-(47)
     q = np.array([row["q1"], row["q2"]])
     dq = np.array([row["dq1"], row["dq2"]])
     return it.evaluate(row["t"], q, dq)

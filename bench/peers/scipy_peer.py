@@ -5,7 +5,11 @@ What a researcher would write instead of using the toolkit: the error-tracking a
 the paper (7)-(19) and the initial-rectifying ILC (49)-(56) on the 2-link planar arm (43)-(44),
 (48), integrated iteration by iteration with scipy.integrate.solve_ivp. It reproduces the loop
 of lib/src/control/closed_loop.cpp and lib/src/sim/runner.cpp (the reference), reading the
-random numbers from the toolkit's draws.csv instead of regenerating them.
+random numbers from the toolkit's draws.csv instead of regenerating them. The learned signals
+sat(thetahat_k)(t), sat(d*_k)(t) are stored at the nodes of LearnedSignals (t = 0, the t = 0+
+layer h 2^-L, ..., h/2, then the grid i h) and read back by monotone cubic (PCHIP, Fritsch-
+Carlson) interpolation, scipy.interpolate.PchipInterpolator, each value clamped to its interval's
+two samples.
 
     python3 bench/peers/scipy_peer.py SCENARIO.yaml DRAWS.csv \
         --scheme error-tracking|initial-rectifying|both --method LSODA|BDF \
@@ -13,7 +17,7 @@ random numbers from the toolkit's draws.csv instead of regenerating them.
 
 Conventions: vectors carry the joint (or parameter) index on the LAST axis, matrices the two
 last axes, so every function below works on one point (shape (n,)) inside the right-hand side
-and on the whole grid at once (shape (N+1, n)) when the stored signals and metrics are made.
+and on all nodes at once (shape (K, n)) when the stored signals and metrics are made.
 Equation numbers are the paper's (IEEE Access 2019, DOI 10.1109/ACCESS.2019.2904171), with the
 typo corrections of /work/shared/paper/NOTES.md; where those and the C++ differ, the C++ wins.
 """
@@ -26,6 +30,7 @@ try:
     import scipy
     import yaml
     from scipy.integrate import solve_ivp
+    from scipy.interpolate import PchipInterpolator
 except ImportError:  # e.g. a pyenv python3 first on PATH: use Debian's, which setup.sh equips
     if os.path.exists("/usr/bin/python3") and os.path.realpath(sys.executable) != os.path.realpath(
             "/usr/bin/python3") and not os.environ.get("ILC_PEER_REEXEC"):
@@ -42,6 +47,7 @@ import time
 
 ERROR_TRACKING = "error-tracking"
 INITIAL_RECTIFYING = "initial-rectifying"
+MAX_LAYER_LEVELS = 30  # kMaxLayerLevels
 
 
 # ------------------------------------------------------------------------------------------
@@ -148,6 +154,14 @@ def load_scenario(path, iterations=None):
     s["T"] = _num(t["T"], "time.T")
     s["t_h"] = _num(t["t_h"], "time.t_h")
     s["grid_step"] = _num(t["grid_step"], "time.grid_step")
+    # The learned signals' extra nodes grid_step / 2^l, l = 1..L, in the t = 0+ layer (as
+    # TimeSpec::layer_levels: optional, default 12, a whole number in 0..30; a null value counts
+    # as absent, as the toolkit's Field::has reads it).
+    L = 12 if t.get("layer_levels") is None else _num(t["layer_levels"], "time.layer_levels")
+    if L != math.floor(L) or not 0 <= L <= MAX_LAYER_LEVELS:
+        raise ValueError(f"scenario: time.layer_levels = {t['layer_levels']!r}: must be a whole "
+                         f"number in 0..{MAX_LAYER_LEVELS}")
+    s["layer_levels"] = int(L)
     if not 0 < s["t_h"] < s["T"]:
         raise ValueError("scenario: time.t_h must be in (0, T)")
 
@@ -392,21 +406,53 @@ def plant_acceleration(arm, q, dq, tau, d):
 
 
 # ------------------------------------------------------------------------------------------
-# Learned signals: sat(thetahat_{k-1})(t), sat(d*_{k-1})(t) on the grid, read back linearly
+# Learned signals: sat(thetahat_{k-1})(t), sat(d*_{k-1})(t) at the nodes, read back by PCHIP
 # ------------------------------------------------------------------------------------------
 
-def interpolate_learned(t, T, N, theta_grid, d_grid):
-    """Linear interpolation of the previous iteration's grid samples (t clamped to [0, T]),
-    each value clamped to [min, max] of its two samples (LearnedSignals::interpolate)."""
-    x = np.minimum(np.maximum(np.asarray(t, dtype=float) / T, 0.0), 1.0) * N
-    i = np.minimum(x.astype(np.int64), N - 1)
-    w = (x - i)[..., None]
+def num_intervals(scn):
+    """N = T / grid_step, a whole number (TimeSpec::num_intervals)."""
+    return int(round(scn["T"] / scn["grid_step"]))
 
-    def lerp(g):
-        a, b = g[i], g[i + 1]
-        return np.minimum(np.maximum(a + w * (b - a), np.minimum(a, b)), np.maximum(a, b))
 
-    return lerp(theta_grid), lerp(d_grid)
+def learned_nodes(T, N, L):
+    """The nodes of LearnedSignals: t = 0, then h 2^-L, ..., h/4, h/2 (the t = 0+ layer, where
+    s_phi(0) = 0 makes every stored signal jump from 0), then the grid t_i = T i / N, i = 1..N;
+    h = T / N. Computed as the C++ does (std::ldexp, T * i / N), so both sample the same times."""
+    h = T / N
+    layer = [math.ldexp(h, -l) for l in range(L, 0, -1)]
+    return np.array([0.0] + layer + [T * i / N for i in range(1, N + 1)])
+
+
+def grid_rows(N, L):
+    """The rows of the nodes that are grid points, t_i = T i / N, i = 0..N
+    (LearnedSignals::grid_index(node) >= 0): node 0, then nodes L+1..L+N."""
+    return np.concatenate([[0], np.arange(L + 1, L + N + 1)])
+
+
+class LearnedSignals:
+    """The previous iteration's sat(thetahat_{k-1}), sat(d*_{k-1}) (or thetahat, d* with
+    projection: off) at the nodes, shapes (K, m) and (K, n); thetahat_{-1} = d*_{-1} = 0.
+    Read back by monotone cubic interpolation (PCHIP: Fritsch-Carlson slopes, the weighted
+    harmonic mean inside and the one-sided three-point rule at the ends), built once per
+    iteration over the nodes (LearnedSignals::finish)."""
+
+    def __init__(self, nodes, theta, d):
+        self.nodes = np.asarray(nodes, dtype=float)
+        self.T = self.nodes[-1]
+        self.m = theta.shape[-1]
+        self.samples = np.concatenate([theta, d], axis=-1)  # the slopes are per column
+        self.pchip = PchipInterpolator(self.nodes, self.samples, axis=0)
+
+    def interpolate(self, t):
+        """The interpolant at t (clamped to [0, T]), each value clamped to [min, max] of its
+        interval's two samples (LearnedSignals::interpolate): PCHIP is monotone on each
+        interval, so this guards rounding only, and keeps the values within the saturation
+        bounds that (24) and (26) rely on. t of any shape; the signal axis is appended."""
+        t = np.minimum(np.maximum(np.asarray(t, dtype=float), 0.0), self.T)
+        i = np.minimum(np.searchsorted(self.nodes, t, side="right") - 1, len(self.nodes) - 2)
+        a, b = self.samples[i], self.samples[i + 1]
+        y = np.minimum(np.maximum(self.pchip(t), np.minimum(a, b)), np.maximum(a, b))
+        return y[..., :self.m], y[..., self.m:]
 
 
 # ------------------------------------------------------------------------------------------
@@ -423,8 +469,7 @@ class Iteration:
         self.ref_set = scn["reference_sets"][k % len(scn["reference_sets"])]
         self.q0, self.dq0 = initial_state(scn["initial_state"], r, n)
         self.dist_scale = r[:n]
-        self.theta_grid, self.d_grid = learned
-        self.N = self.theta_grid.shape[0] - 1
+        self.learned = learned  # a LearnedSignals
         t_h = scn["t_h"]
         if scheme == ERROR_TRACKING:
             qd0, dqd0, _ = reference(self.ref_set, 0.0)
@@ -436,7 +481,7 @@ class Iteration:
 
     def evaluate(self, t, q, dq):
         """Every signal of the closed loop at (t, q, q') (ClosedLoop::evaluate); t of shape P
-        and q, q' of shape P + (n,), P = () in the right-hand side, (N+1,) on the grid."""
+        and q, q' of shape P + (n,), P = () in the right-hand side, (K,) on the nodes."""
         scn, g = self.scn, self.scn["gains"]
         t_h = scn["t_h"]
         qd, dqd, ddqd = reference(self.ref_set, t)
@@ -450,7 +495,7 @@ class Iteration:
         else:
             qr, dqr, ddqr = rectified_reference(t, t_h, self.a, self.ref_set)
             width = g["nu"]
-        theta_prev, d_prev = interpolate_learned(t, scn["T"], self.N, self.theta_grid, self.d_grid)
+        theta_prev, d_prev = self.learned.interpolate(t)
         dist = disturbance(t, scn["disturbance"], self.dist_scale)
 
         z, dz, s = sliding_variable(q, dq, qr, dqr, g["alpha"])          # (7)
@@ -483,48 +528,51 @@ class Iteration:
 
 
 def run_iteration(scn, scheme, k, r, learned, method):
-    """Integrate iteration k on [0, T], sample the grid, and return the metrics (as
-    iterations.csv defines them, SchemeRunner::run_iteration) and the learned signals the next
-    iteration reads: sat(thetahat_k), sat(d*_k) at every grid point (raw with projection: off)."""
+    """Integrate iteration k on [0, T], sample every node of the learned signals, and return the
+    metrics (as iterations.csv defines them, SchemeRunner::run_iteration: at the grid points
+    only, not the layer nodes) and the learned signals the next iteration reads: sat(thetahat_k),
+    sat(d*_k) at every node (raw with projection: off)."""
     start = time.perf_counter()
     it = Iteration(scn, scheme, k, r, learned)
-    T, N = scn["T"], it.N
-    grid = T * np.arange(N + 1, dtype=float) / N  # t_i = T i / N, as the C++ computes it
+    T, N, L = scn["T"], num_intervals(scn), scn["layer_levels"]
+    nodes = learned.nodes  # the same nodes every iteration
     x0 = np.concatenate([it.q0, it.dq0])
     max_step = scn["max_step"] if scn["max_step"] > 0 else np.inf
-    sol = solve_ivp(it.rhs, (0.0, T), x0, method=method, t_eval=grid, rtol=scn["rtol"],
+    sol = solve_ivp(it.rhs, (0.0, T), x0, method=method, t_eval=nodes, rtol=scn["rtol"],
                     atol=scn["atol"], max_step=max_step, vectorized=(method == "BDF"))
     if sol.status != 0:
         raise RuntimeError(f"{scheme} k = {k}: solve_ivp failed: {sol.message}")
     X = sol.y.T.copy()
     X[0] = x0  # the toolkit samples t = 0 at the initial state itself, not the dense output
-    p = it.evaluate(grid, X[:, :2], X[:, 2:])
+    p = it.evaluate(nodes, X[:, :2], X[:, 2:])
 
     g = scn["gains"]
+    rows = grid_rows(N, L)  # records: the grid points t_i = T i / N
+    grid = nodes[rows]
     after = grid >= scn["t_h"]
-    q_err = X[:, :2] - p["qd"]
-    dq_err = X[:, 2:] - p["dqd"]
+    q_err = X[rows, :2] - p["qd"][rows]
+    dq_err = X[rows, 2:] - p["dqd"][rows]
     rec = {"k": k,
-           "J": float(np.max(np.linalg.norm(p["s_phi"], axis=-1))),
+           "J": float(np.max(np.linalg.norm(p["s_phi"][rows], axis=-1))),
            "max_abs_q_err": np.max(np.abs(q_err[after]), axis=0).tolist(),
            "max_abs_dq_err": np.max(np.abs(dq_err[after]), axis=0).tolist(),
-           "max_abs_tau": np.max(np.abs(p["tau"]), axis=0).tolist(),
+           "max_abs_tau": np.max(np.abs(p["tau"][rows]), axis=0).tolist(),
            "nfev": int(sol.nfev),
            "njev": int(sol.njev),
            "rhs_points": int(it.rhs_points),
            "wall_seconds": time.perf_counter() - start}
     if g["projection"]:
-        next_learned = (p["theta"], p["dhat"])
+        next_learned = LearnedSignals(nodes, p["theta"], p["dhat"])
     else:  # ablation projection: off stores thetahat_k and d*_k themselves
-        next_learned = (p["thetahat"], p["dstar"])
+        next_learned = LearnedSignals(nodes, p["thetahat"], p["dstar"])
     return rec, next_learned
 
 
 def run_scheme(scn, scheme, draws, method, progress=True):
     """k = 0..K-1 with the learned signals passed on; thetahat_{-1} = 0, d*_{-1} = 0."""
     start = time.perf_counter()
-    N = int(round(scn["T"] / scn["grid_step"]))
-    learned = (np.zeros((N + 1, 3)), np.zeros((N + 1, 2)))
+    nodes = learned_nodes(scn["T"], num_intervals(scn), scn["layer_levels"])
+    learned = LearnedSignals(nodes, np.zeros((len(nodes), 3)), np.zeros((len(nodes), 2)))
     records = []
     for k in range(scn["iterations"]):
         rec, learned = run_iteration(scn, scheme, k, draws[k], learned, method)
@@ -552,6 +600,7 @@ def main(argv=None):
     out = {"peer": "scipy_peer", "scenario": os.path.abspath(a.scenario),
            "draws": os.path.abspath(a.draws), "method": a.method, "rtol": scn["rtol"],
            "atol": scn["atol"], "T": scn["T"], "t_h": scn["t_h"], "grid_step": scn["grid_step"],
+           "layer_levels": scn["layer_levels"],
            "iterations": scn["iterations"], "python": platform.python_version(),
            "numpy": np.__version__, "scipy": scipy.__version__, "schemes": {}}
     for sch in schemes:

@@ -52,7 +52,8 @@ controller:               # (17)-(19) and (53)-(55)
 time:
   T: 4                    # s
   t_h: 0.6                # s
-  grid_step: 0.001        # s, storage grid of the learned signals (linear interpolation)
+  grid_step: 0.001        # s, storage grid of the learned signals (monotone cubic interpolation) and of the records
+  layer_levels: 12        # extra storage nodes grid_step/2^j, j = 1..12, in the t = 0+ layer (0..30)
 
 solver:                   # CVODES BDF, Newton, dense linear solver
   # Measured against rtol 1e-10 (README, "Convergence"): every metric of every iteration within

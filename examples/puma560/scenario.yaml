@@ -77,7 +77,7 @@ controller:               # (17)-(19) and (53)-(55): the paper's gains as the st
 time:
   T: 4                    # s
   t_h: 0.6                # s
-  grid_step: 0.001        # s, storage grid of the learned signals (linear interpolation)
+  grid_step: 0.001        # s, storage grid of the learned signals (monotone cubic interpolation) and of the records
 
 solver:                   # CVODES BDF, Newton, dense linear solver; as examples/paper_2link
   rtol: 1.0e-7

@@ -55,7 +55,7 @@ controller:               # (17)-(19) and (53)-(55)
 time:
   T: 4                    # s
   t_h: 0.6                # s
-  grid_step: 0.001        # s, storage grid of the learned signals (linear interpolation)
+  grid_step: 0.001        # s, storage grid of the learned signals (monotone cubic interpolation) and of the records
 
 solver:                   # CVODES BDF, Newton, dense linear solver
   # Measured against rtol 1e-10 (README, "Convergence"): every metric of every iteration within

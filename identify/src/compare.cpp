@@ -30,7 +30,6 @@ IlcHistory run_learning(const Scenario& s, const Vec& theta_init, const RunOptio
   o.theta_init = theta_init;
   const Draws draws = draw_uniform(s.dof(), s.iterations, s.seed);
   SchemeRunner runner(s, Scheme::kErrorTracking, o);
-  const std::vector<double>& grid = runner.grid();
   const int m = static_cast<int>(make_arm(s.arm)->num_params());
   IlcHistory h;
   for (int k = 0; k < s.iterations; ++k) {
@@ -40,9 +39,10 @@ IlcHistory run_learning(const Scenario& s, const Vec& theta_init, const RunOptio
     lt.mean = Vec::Zero(m);
     Vec sq = Vec::Zero(m);
     int count = 0;
-    for (size_t i = 0; i < grid.size(); ++i) {
-      if (grid[i] < s.time.t_h) continue;
-      const Eigen::Map<const Vec> th(runner.learned().theta_sample(static_cast<int>(i)), m);
+    const LearnedSignals& learned = runner.learned();
+    for (int i = 0; i < learned.num_samples(); ++i) {  // the nodes on [t_h, T] are grid points
+      if (learned.time(i) < s.time.t_h) continue;
+      const Eigen::Map<const Vec> th(learned.theta_sample(i), m);
       lt.mean += th;
       sq += th.cwiseAbs2();
       ++count;

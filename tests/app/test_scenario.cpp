@@ -139,6 +139,10 @@ BOOST_AUTO_TEST_CASE(other_rules) {
   expect_refused(paper_with("  store: [19, 20]", "  store: [21]"), "run.store[0] = 21: must be in 0..20");
   expect_refused(paper_with("  grid_step: 0.001", "  grid_step: 0.000001"),
                  "time.grid_step = 1e-06: gives more than 1000000 grid intervals");
+  expect_refused(paper_with("  layer_levels: 12", "  layer_levels: 31"),
+                 "time.layer_levels = 31: must be in 0..30");
+  expect_refused(paper_with("  layer_levels: 12", "  layer_levels: 2.5"),
+                 "time.layer_levels = 2.5: must be a whole number in 0..30");
   expect_refused(paper_with("name: paper_2link", "name: ../escape"), "name = '../escape'");
   expect_refused(paper_with("  rtol: 1.0e-7", "  rtol: 0"), "solver.rtol = 0: must be > 0");
   expect_refused(paper_with("  q:  {base:", "  q:  {base: [0.8, 0.82], spread: [-0.1, 0.1]}"),

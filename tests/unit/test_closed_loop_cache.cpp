@@ -31,6 +31,7 @@ Case random_case(std::mt19937_64& gen, const ReferenceSchedule& sched, int k) {
   c.prev = LearnedSignals(4.0, 400, 3, 2);
   for (int i = 0; i < c.prev.num_samples(); ++i)
     c.prev.set(i, Vec{{2 * u(gen) - 1, 2 * u(gen) - 1, 2 * u(gen) - 1}}, Vec{{u(gen), u(gen)}});
+  c.prev.finish();
   return c;
 }
 

@@ -204,7 +204,7 @@ BOOST_AUTO_TEST_CASE(every_row_matches_the_independent_implementation) {
     in.dq0 = ilc::Vec{{0.05 + 0.05 * rr[4], 0.05 * rr[6]}};
     in.dist_scale = ilc::Vec{{rr[1], rr[2]}};
 
-    ilc::LearnedSignals prev(kT, kN, 3, 2);
+    ilc::LearnedSignals prev(kT, kN, 3, 2, 12);  // the default layer: affine data read back exactly
     for (int i = 0; i < prev.num_samples(); ++i) {
       const double ti = prev.time(i);
       const ilc::Vec th{{t.at(r, "pth1_0") + t.at(r, "pth1_1") * ti,
@@ -214,6 +214,7 @@ BOOST_AUTO_TEST_CASE(every_row_matches_the_independent_implementation) {
                         t.at(r, "pd2_0") + t.at(r, "pd2_1") * ti}};
       prev.set(i, th, d);
     }
+    prev.finish();
     loop.begin_iteration(in, prev);
     const double x[4] = {t.at(r, "q1"), t.at(r, "q2"), t.at(r, "dq1"), t.at(r, "dq2")};
     loop.evaluate(t.at(r, "t"), x);

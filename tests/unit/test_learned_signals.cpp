@@ -1,11 +1,15 @@
-// LearnedSignals: the stored sat(thetahat_k)(t), sat(d*_k)(t) on a uniform grid, read back by
-// linear interpolation: exact at samples, linear between, clamped outside [0, T], and never
-// outside the range of the neighbouring samples (what keeps (24), (26) valid between samples).
+// LearnedSignals: the stored sat(thetahat_k)(t), sat(d*_k)(t) at the grid points and the graded
+// t = 0+ layer nodes, read back by monotone cubic (PCHIP) interpolation: the same values as
+// SciPy's PchipInterpolator, exact at samples, affine signals reproduced, third order on smooth
+// monotone data, C1 at the nodes, clamped outside [0, T], and never outside the range of the
+// neighbouring samples (what keeps (24), (26) valid between samples).
 #define BOOST_TEST_MODULE test_learned_signals
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -32,6 +36,7 @@ Samples fill_random(LearnedSignals& ls, std::mt19937_64& gen, double lo, double 
     for (int c = 0; c < kN; ++c) d[c] = s[i][kM + c] = uniform(gen, lo, hi);
     ls.set(i, th, d);
   }
+  ls.finish();
   return s;
 }
 
@@ -50,6 +55,13 @@ double delta_around(const Samples& s, int i, int c) {  // largest neighbour diff
   return m;
 }
 
+// The node interval holding t, by search (independent of the class's arithmetic lookup).
+int interval_of(const LearnedSignals& ls, double t) {
+  const std::vector<double>& x = ls.times();
+  const auto it = std::upper_bound(x.begin(), x.end(), t);
+  return std::clamp(static_cast<int>(it - x.begin()) - 1, 0, static_cast<int>(x.size()) - 2);
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(construction_and_grid) {
@@ -60,12 +72,23 @@ BOOST_AUTO_TEST_CASE(construction_and_grid) {
   BOOST_CHECK_EQUAL(ls.time(0), 0.0);
   BOOST_CHECK_EQUAL(ls.time(4000), 4.0);  // 4 * 4000 / 4000, exact
   ILC_CHECK_ABS("time(1234)", ls.time(1234), 1.234, kEps);  // one rounding of 4936 / 4000
+  for (int i : {0, 1, 1234, 4000}) BOOST_CHECK_EQUAL(ls.grid_index(i), i);
   // thetahat_{-1} = 0, d*_{-1} = 0: every sample and every interpolated value is zero.
   for (double t : {-1.0, 0.0, 0.0005, 1.7, 4.0, 9.0})
     for (double v : read(ls, t)) BOOST_CHECK_EQUAL(v, 0.0);
+  // The layer: t = 0, h/2^L .. h/2 (exact powers of two of h), then the grid from h.
+  const LearnedSignals g(2.0, 8, kM, kN, 3);  // h = 0.25
+  const std::vector<double> want{0.0, 0.25 / 8, 0.25 / 4, 0.25 / 2, 0.25, 0.5, 0.75, 1.0,
+                                 1.25, 1.5, 1.75, 2.0};
+  BOOST_REQUIRE_EQUAL(g.num_samples(), static_cast<int>(want.size()));
+  for (int i = 0; i < g.num_samples(); ++i) {
+    BOOST_CHECK_EQUAL(g.time(i), want[static_cast<size_t>(i)]);
+    BOOST_CHECK_EQUAL(g.grid_index(i), i == 0 ? 0 : (i <= 3 ? -1 : i - 3));
+  }
   // fill_theta sets theta only.
-  LearnedSignals f(2.0, 10, kM, kN);
+  LearnedSignals f(2.0, 10, kM, kN, 4);
   f.fill_theta(Vec{{1.0, 0.32, 0.4}});
+  f.finish();
   for (int i = 0; i < f.num_samples(); ++i) {
     BOOST_CHECK_EQUAL(f.theta_sample(i)[0], 1.0);
     BOOST_CHECK_EQUAL(f.theta_sample(i)[1], 0.32);
@@ -73,63 +96,83 @@ BOOST_AUTO_TEST_CASE(construction_and_grid) {
     BOOST_CHECK_EQUAL(f.d_sample(i)[0], 0.0);
     BOOST_CHECK_EQUAL(f.d_sample(i)[1], 0.0);
   }
+  for (double t : {0.0, 0.01, 0.3, 1.99}) BOOST_CHECK_EQUAL(read(f, t)[1], 0.32);  // constant: exact
+  BOOST_CHECK_THROW(LearnedSignals(2.0, 0, kM, kN), std::invalid_argument);
+  BOOST_CHECK_THROW(LearnedSignals(2.0, 4, kM, kN, -1), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(set_without_finish_is_refused) {
+  // Reading slopes of older samples would interpolate a mixture of two iterations silently.
+  LearnedSignals ls(1.0, 4, kM, kN);
+  ls.set(2, Vec::Ones(kM), Vec::Ones(kN));
+  BOOST_CHECK_THROW(read(ls, 0.5), std::logic_error);
+  ls.finish();
+  BOOST_CHECK_NO_THROW(read(ls, 0.5));
+  ls.fill_theta(Vec::Ones(kM));
+  BOOST_CHECK_THROW(read(ls, 0.5), std::logic_error);
+}
+
+BOOST_AUTO_TEST_CASE(matches_scipy_pchip) {
+  // Expected values from SciPy 1.10.1, PchipInterpolator(t, y, axis=0), on the nodes of
+  // T = 1, N = 4, L = 2 (0, h/4, h/2, h, 2h, 3h, 4h; h = 0.25): sign changes, flat stretches and
+  // unequal intervals. Both compute the same closed-form formulas, so they agree to rounding:
+  // tolerance 1e-14, some tens of eps of the values (|y| <= 2.5, slopes up to 38 on h/4).
+  LearnedSignals ls(1.0, 4, 1, 1, 2);
+  const double y[7][2] = {{0.0, 1.0}, {0.9, -0.5}, {1.1, -0.25}, {0.4, 0.0},
+                          {0.4, 2.0}, {-1.5, 2.5}, {0.7, 2.5}};
+  for (int i = 0; i < 7; ++i) ls.set(i, Vec::Constant(1, y[i][0]), Vec::Constant(1, y[i][1]));
+  ls.finish();
+  const double scipy[10][3] = {{0.01, 0.1958295272727273, 0.62896},
+                               {0.05, 0.804509090909091, -0.42000000000000004},
+                               {0.1, 1.0610181818181819, -0.3629230769230769},
+                               {0.2, 0.6464000000000001, -0.10876923076923073},
+                               {0.3, 0.4, 0.2783999999999999},
+                               {0.45, 0.4, 1.7136000000000005},
+                               {0.6, -0.2687999999999996, 2.2912},
+                               {0.8, -1.4072, 2.5},
+                               {0.95, -0.07280000000000057, 2.5},
+                               {1.0, 0.7000000000000002, 2.5}};
+  Vec th(1), d(1);
+  for (const auto& r : scipy) {
+    ls.interpolate(r[0], th, d);
+    ILC_CHECK_ABS("theta at t " << r[0], th[0], r[1], 1e-14);
+    ILC_CHECK_ABS("d at t " << r[0], d[0], r[2], 1e-14);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(exact_at_samples) {
   std::mt19937_64 gen(701);
   int exact = 0, total = 0;
-  for (const auto& [T, N] : {std::pair{4.0, 4000}, std::pair{2.0, 8}, std::pair{3.7, 1234}}) {
-    LearnedSignals ls(T, N, kM, kN);
+  for (const auto& [T, N, L] : {std::tuple{4.0, 4000, 0}, std::tuple{2.0, 8, 5}, std::tuple{3.7, 1234, 12}}) {
+    LearnedSignals ls(T, N, kM, kN, L);
     const Samples s = fill_random(ls, gen, -20, 20);
     for (int i = 0; i < ls.num_samples(); ++i) {
       const std::vector<double> v = read(ls, ls.time(i));
       for (int c = 0; c < kM + kN; ++c) {
-        // t_i = T i / N and the index t/T * N are each rounded, so the index can land ~1.5 eps i
-        // below i, mixing in that fraction of the neighbour difference; plus ~2 eps of rounding
-        // of the value. Bit-exact hits are counted and reported.
-        const double tol = 2 * kEps * (i + 1) * delta_around(s, i, c) + 4 * kEps * std::abs(s[i][c]);
-        ILC_CHECK_ABS("T " << T << " N " << N << " sample " << i << " component " << c, v[c],
+        // t_i = T i / N and the position t / h are each rounded, so the read can land ~1.5 eps i
+        // of an interval before the node, where the cubic moves by at most 3 times the
+        // neighbour difference per interval (PCHIP's slope bound); plus ~4 eps of rounding of
+        // the value. Bit-exact hits are counted and reported.
+        const double tol = 6 * kEps * (i + 1) * delta_around(s, i, c) + 4 * kEps * std::abs(s[i][c]);
+        ILC_CHECK_ABS("T " << T << " N " << N << " node " << i << " component " << c, v[c],
                       s[i][c], tol);
         exact += v[c] == s[i][c];
         ++total;
       }
     }
   }
-  BOOST_TEST_MESSAGE("interpolation at the sample times: " << exact << " of " << total
-                                                           << " values bit-exact");
-}
-
-BOOST_AUTO_TEST_CASE(linear_between_samples) {
-  std::mt19937_64 gen(702);
-  const double T = 4.0;
-  const int N = 400;
-  LearnedSignals ls(T, N, kM, kN);
-  const Samples s = fill_random(ls, gen, -20, 20);
-  for (int k = 0; k < 20000; ++k) {
-    const int i = static_cast<int>(gen() % N);
-    const long double w = static_cast<long double>(uniform(gen, 0.0, 1.0));
-    const double t = static_cast<double>((i + w) * T / N);
-    // Expected from the rounded t, in long double: the exact line through the two samples.
-    const long double we = static_cast<long double>(t) * N / T - i;
-    const std::vector<double> v = read(ls, t);
-    for (int c = 0; c < kM + kN; ++c) {
-      const long double a = s[i][c], b = s[i + 1][c];
-      const double e = static_cast<double>(a + we * (b - a));
-      // Index rounding ~1.5 eps N of the difference, value rounding ~2 eps of the magnitudes.
-      const double tol = 2 * kEps * (N + 1) * std::abs(s[i + 1][c] - s[i][c]) +
-                         4 * kEps * (std::abs(s[i][c]) + std::abs(s[i + 1][c]));
-      ILC_CHECK_ABS("draw " << k << " t " << t << " component " << c, v[c], e, tol);
-    }
-  }
+  BOOST_TEST_MESSAGE("interpolation at the node times: " << exact << " of " << total
+                                                         << " values bit-exact");
 }
 
 BOOST_AUTO_TEST_CASE(affine_signals_are_reproduced) {
-  // What the closed-loop data test relies on: samples p0 + p1 t_i read back as p0 + p1 t.
+  // What the closed-loop data test relies on: samples p0 + p1 t_i read back as p0 + p1 t (every
+  // PCHIP slope of affine data is p1, and the cubic is then the line).
   std::mt19937_64 gen(703);
   const double T = 4.0;
   const int N = 4000;
   for (int c = 0; c < 20; ++c) {
-    LearnedSignals ls(T, N, kM, kN);
+    LearnedSignals ls(T, N, kM, kN, c % 2 == 0 ? 0 : 12);
     std::vector<double> p0(kM + kN), p1(kM + kN);
     for (int j = 0; j < kM + kN; ++j) p0[j] = uniform(gen, -20, 20), p1[j] = uniform(gen, -2, 2);
     for (int i = 0; i < ls.num_samples(); ++i) {
@@ -138,16 +181,89 @@ BOOST_AUTO_TEST_CASE(affine_signals_are_reproduced) {
       for (int j = 0; j < kN; ++j) d[j] = p0[kM + j] + p1[kM + j] * ls.time(i);
       ls.set(i, th, d);
     }
+    ls.finish();
     for (int k = 0; k < 500; ++k) {
-      const double t = uniform(gen, 0.0, T);
+      const double t = k < 50 ? uniform(gen, 0.0, 2.0 * T / N) : uniform(gen, 0.0, T);
       const std::vector<double> v = read(ls, t);
       for (int j = 0; j < kM + kN; ++j) {
-        // The samples carry ~eps (|p0| + |p1| T) of rounding and the weight ~eps N of the
-        // difference |p1| T / N: together a few eps of |p0| + |p1| T.
-        const double tol = 8 * kEps * (std::abs(p0[j]) + std::abs(p1[j]) * T);
+        // The samples carry ~eps (|p0| + |p1| T) of rounding, which the slopes turn into
+        // differences of that size over an interval; the cubic's four terms add a few more:
+        // together some eps of |p0| + |p1| T.
+        const double tol = 16 * kEps * (std::abs(p0[j]) + std::abs(p1[j]) * T);
         ILC_CHECK_ABS("case " << c << " t " << t << " component " << j, v[j], p0[j] + p1[j] * t, tol);
       }
     }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(third_order_on_smooth_monotone_data) {
+  // PCHIP is third order where the data are smooth and strictly monotone (Fritsch & Carlson
+  // 1980): halving h divides the error by 2^3 = 8 asymptotically. Bounds: the ratio must exceed
+  // 6 (order > 2.58; linear interpolation gives 4) and the error must be below linear
+  // interpolation's on the same nodes.
+  auto f = [](double t) { return std::tanh(2 * t - 1) + 0.3 * t; };  // f' > 0 on [0, 2]
+  auto max_err = [&](int N, bool cubic) {
+    LearnedSignals ls(2.0, N, kM, kN);
+    for (int i = 0; i < ls.num_samples(); ++i)
+      ls.set(i, Vec::Constant(kM, f(ls.time(i))), Vec::Constant(kN, f(ls.time(i))));
+    ls.finish();
+    double e = 0;
+    for (int k = 0; k <= 20000; ++k) {
+      const double t = 2.0 * k / 20000;
+      double v = read(ls, t)[0];
+      if (!cubic) {
+        const int i = interval_of(ls, t);
+        const double a = ls.time(i), b = ls.time(i + 1);
+        v = f(a) + (t - a) / (b - a) * (f(b) - f(a));
+      }
+      e = std::max(e, std::abs(v - f(t)));
+    }
+    return e;
+  };
+  const double e1 = max_err(40, true), e2 = max_err(80, true), lin = max_err(80, false);
+  BOOST_TEST_MESSAGE("PCHIP max error: N = 40 " << e1 << ", N = 80 " << e2 << " (ratio " << e1 / e2
+                                                << "); linear, N = 80: " << lin);
+  BOOST_CHECK_GT(e1 / e2, 6.0);
+  BOOST_CHECK_LT(e2, lin);
+}
+
+BOOST_AUTO_TEST_CASE(continuous_slope_at_the_nodes) {
+  // No slope kink at a node (what linear interpolation had at every one): the one-sided
+  // difference quotients over 1e-6 of an interval on either side of each node agree. The
+  // interpolant's second derivative is bounded by ~ 12 |Delta y| / H^2 on an interval of length
+  // H, so each quotient is within 6e-6 |Delta y| / H of the node's slope; the test allows 1e-4
+  // of the largest neighbour difference per interval (rounding of the quotients is ~ eps / 1e-6).
+  std::mt19937_64 gen(706);
+  LearnedSignals ls(2.0, 40, kM, kN, 4);
+  const Samples s = fill_random(ls, gen, -1, 1);
+  for (int i = 1; i + 1 < ls.num_samples(); ++i) {
+    const double H = std::min(ls.time(i) - ls.time(i - 1), ls.time(i + 1) - ls.time(i));
+    const double dt = 1e-6 * H, t = ls.time(i);
+    const std::vector<double> l = read(ls, t - dt), m = read(ls, t), r = read(ls, t + dt);
+    for (int c = 0; c < kM + kN; ++c) {
+      const double left = (m[c] - l[c]) / dt, right = (r[c] - m[c]) / dt;
+      const double scale = delta_around(s, i, c) / H;
+      ILC_CHECK_ABS("node " << i << " component " << c << " left and right slopes", left, right,
+                    1e-4 * scale);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(layer_nodes_resolve_a_fast_start) {
+  // What the layer is for: a signal 0 at t = 0 and 1 from h/2^L on (every theta_k, dhat_k after
+  // the t = 0+ layer). Read at h/4 it is 1 with the layer nodes (the samples there are 1, and
+  // the monotone cubic between two equal samples is that value exactly); without them the
+  // first interval [0, h] holds only the samples 0 and 1 and the read is between them.
+  for (int L : {0, 8}) {
+    LearnedSignals ls(1.0, 100, kM, kN, L);
+    for (int i = 1; i < ls.num_samples(); ++i) ls.set(i, Vec::Ones(kM), Vec::Ones(kN));
+    ls.finish();
+    const double v = read(ls, 0.01 / 4)[0];
+    if (L > 0)
+      BOOST_CHECK_EQUAL(v, 1.0);
+    else
+      BOOST_CHECK_LT(v, 0.9);
+    BOOST_TEST_MESSAGE("L = " << L << ": read at h/4 " << v);
   }
 }
 
@@ -155,27 +271,27 @@ BOOST_AUTO_TEST_CASE(clamped_outside_0_T) {
   std::mt19937_64 gen(704);
   const double T = 2.5;
   const int N = 50;
-  LearnedSignals ls(T, N, kM, kN);
+  LearnedSignals ls(T, N, kM, kN, 3);
   const Samples s = fill_random(ls, gen, -5, 5);
+  const int last = ls.num_samples() - 1;
   for (double t : {-1e-300, -0.001, -3.0, -1e300}) {
     const std::vector<double> v = read(ls, t);
-    for (int c = 0; c < kM + kN; ++c)  // weight 0 on sample 0: exact
+    for (int c = 0; c < kM + kN; ++c)  // u = 0 on node 0: exact
       ILC_CHECK_ABS("t " << t << " component " << c, v[c], s[0][c], 0.0);
   }
   int exact_end = 0;
   for (double t : {T, T * (1 + 4 * kEps), T + 0.001, 7.0, 1e300}) {
     const std::vector<double> v = read(ls, t);
     for (int c = 0; c < kM + kN; ++c) {
-      // Weight 1 on sample N: a + (b - a) is b up to two roundings of the samples' magnitude.
-      ILC_CHECK_ABS("t " << t << " component " << c, v[c], s[N][c],
-                    2 * kEps * (std::abs(s[N][c]) + std::abs(s[N - 1][c])));
-      exact_end += v[c] == s[N][c];
+      // u = 1 on the last node: the cubic's terms sum to b up to a few roundings.
+      ILC_CHECK_ABS("t " << t << " component " << c, v[c], s[last][c],
+                    4 * kEps * (std::abs(s[last][c]) + std::abs(s[last - 1][c])));
+      exact_end += v[c] == s[last][c];
     }
   }
   BOOST_TEST_MESSAGE("clamping at t >= T: " << exact_end << " of " << 5 * (kM + kN)
                                             << " values bit-exact");
 }
-
 BOOST_AUTO_TEST_CASE(never_outside_the_samples_range) {
   // Tolerance 0: the header promises that an interpolated value stays within the samples
   // (hence within [-thetabar, thetabar] when they are), which (24), (26) need between samples.
@@ -184,9 +300,10 @@ BOOST_AUTO_TEST_CASE(never_outside_the_samples_range) {
   for (int pass = 0; pass < 3; ++pass) {
     const double T = 4.0;
     const int N = 4000;
-    LearnedSignals ls(T, N, kM, kN);
-    Samples s(static_cast<size_t>(N + 1), std::vector<double>(kM + kN));
-    for (int i = 0; i <= N; ++i) {
+    LearnedSignals ls(T, N, kM, kN, 12);
+    const int K = ls.num_samples();
+    Samples s(static_cast<size_t>(K), std::vector<double>(kM + kN));
+    for (int i = 0; i < K; ++i) {
       Vec th(kM), d(kN);
       for (int c = 0; c < kM + kN; ++c) {
         double v;
@@ -198,18 +315,21 @@ BOOST_AUTO_TEST_CASE(never_outside_the_samples_range) {
       }
       ls.set(i, th, d);
     }
+    ls.finish();
     // Violations are counted and the first and worst reported once per pass (not one line each).
     int violations = 0, reads = 0;
     double worst_excess = 0.0;
     std::string first;
     for (int k = 0; k < 50000; ++k) {
-      const double t = k % 10 == 0 ? ls.time(static_cast<int>(gen() % (N + 1))) : uniform(gen, -0.1, T + 0.1);
+      const double t = k % 10 == 0 ? ls.time(static_cast<int>(gen() % K))
+                       : k % 10 == 1 ? uniform(gen, 0.0, 2 * T / N)  // the layer
+                                     : uniform(gen, -0.1, T + 0.1);
       const std::vector<double> v = read(ls, t);
-      const int i = std::clamp(static_cast<int>(std::floor(t / T * N)), 0, N);
+      const int i = interval_of(ls, t);
       for (int c = 0; c < kM + kN; ++c) {
-        // The neighbours of the interval holding t (one more on each side for index rounding).
+        // The two samples of the interval holding t (one more on each side for index rounding).
         double lo = s[i][c], hi = s[i][c];
-        for (int j = std::max(0, i - 1); j <= std::min(N, i + 2); ++j)
+        for (int j = std::max(0, i - 1); j <= std::min(K - 1, i + 2); ++j)
           lo = std::min(lo, s[j][c]), hi = std::max(hi, s[j][c]);
         ++reads;
         const bool outside = !(v[c] >= lo && v[c] <= hi) || (pass < 2 && std::abs(v[c]) > bar);
@@ -233,15 +353,16 @@ BOOST_AUTO_TEST_CASE(never_outside_the_samples_range) {
 }
 
 BOOST_AUTO_TEST_CASE(last_sample_read_back_within_thetabar) {
-  // Both samples within [-thetabar, thetabar] = [-20, 20]; at t >= T the weight on the last
-  // sample is 1 and the value must be that sample, hence within the bound (tolerance 0). These
-  // two numbers are a case where a + 1 * (b - a) rounds to 20.000000000000004.
+  // Both samples within [-thetabar, thetabar] = [-20, 20]; at t >= T the read is at u = 1 of
+  // the last interval and must be that sample, hence within the bound (tolerance 0). These two
+  // numbers are a case where an unclamped a + 1 * (b - a) rounds to 20.000000000000004.
   const double bar = 20.0;
   LearnedSignals ls(1.0, 4, kM, kN);
   for (int i = 0; i < ls.num_samples(); ++i) {
     const double v = i == 4 ? bar : (i == 3 ? -14.778566331273037 : 0.0);
     ls.set(i, Vec::Constant(kM, v), Vec::Constant(kN, i == 4 ? 5.0 : 0.0));
   }
+  ls.finish();
   for (double t : {1.0, 2.0}) {
     const std::vector<double> v = read(ls, t);
     for (int c = 0; c < kM; ++c)

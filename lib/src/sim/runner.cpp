@@ -38,14 +38,15 @@ SchemeRunner::SchemeRunner(const Scenario& s, Scheme scheme, const RunOptions& o
       loop_(model_, scheme, s.controller, s.disturbance, s.time.t_h, options.quadratures),
       plant_(make_plant(2 * model_->dof(), loop_.quad_dim(), s.solver)) {
   const int N = s.time.num_intervals();
-  grid_.resize(static_cast<size_t>(N) + 1);
-  for (int i = 0; i <= N; ++i) grid_[static_cast<size_t>(i)] = s.time.T * i / N;
-  prev_ = LearnedSignals(s.time.T, N, model_->num_params(), model_->dof());  // thetahat_{-1} = 0
+  // thetahat_{-1} = 0
+  prev_ = LearnedSignals(s.time.T, N, model_->num_params(), model_->dof(), s.time.layer_levels);
   if (opt_.theta_init.size() > 0) {
     check_size("theta_init", opt_.theta_init.size(), model_->num_params());
     prev_.fill_theta(opt_.theta_init);
   }
+  prev_.finish();
   next_ = prev_;
+  nodes_ = prev_.times();
   plant_->set_deadline(options.deadline);
 }
 
@@ -79,7 +80,7 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
   rec.max_tau_rate.setZero(n);
   Vec tau_prev = Vec::Zero(n);
   int rows_th = 0;  // grid points in [t_h, T]
-  const int rows = static_cast<int>(grid_.size());
+  const int rows = s_.time.num_intervals() + 1;  // records: the grid points
   if (opt_.keep_lyapunov) rec.lyapunov.resize(rows, 6);
   Eigen::SelfAdjointEigenSolver<Mat> eig(n);
   std::shared_ptr<SignalTable> sig;
@@ -102,7 +103,8 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
     loop_.evaluate(t, x);
     rec.peak_abs_tau = rec.peak_abs_tau.cwiseMax(loop_.point().tau.cwiseAbs());
   };
-  plant_->integrate(loop_, x0.data(), grid_, [&](int i, double t, const double* x, const double* q) {
+  // The plant samples every node of the learned signals; records are kept at the grid points.
+  plant_->integrate(loop_, x0.data(), nodes_, [&](int node, double t, const double* x, const double* q) {
     for (int c = 0; c < 2 * n; ++c)
       if (!std::isfinite(x[c]))
         throw SolverError("the state became non-finite at t = " + std::to_string(t) +
@@ -111,9 +113,14 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
     const ClosedLoopPoint& p = loop_.point();
     // The next iteration reads sat(thetahat_k), sat(d*_k) ((18)-(19)); the ablation stores them raw.
     if (s_.controller.project_stored_estimates)
-      next_.set(i, p.theta, p.dhat);
+      next_.set(node, p.theta, p.dhat);
     else
-      next_.set(i, p.thetahat, p.dstar);
+      next_.set(node, p.thetahat, p.dstar);
+    const int i = next_.grid_index(node);
+    if (i < 0) {  // a node of the t = 0+ layer
+      rec.peak_abs_tau = rec.peak_abs_tau.cwiseMax(p.tau.cwiseAbs());
+      return;
+    }
     rec.J = std::max(rec.J, p.s_phi.norm());
     rec.max_abs_s = rec.max_abs_s.cwiseMax(p.s.cwiseAbs());
     rec.max_abs_tau = rec.max_abs_tau.cwiseMax(p.tau.cwiseAbs());
@@ -164,6 +171,7 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
       put(p.theta);
     }
   }, opt_.keep_lyapunov, &between);
+  next_.finish();
   std::swap(prev_, next_);
   rec.rms_tau = (rec.rms_tau / rows).cwiseSqrt();
   rec.rms_q_err = (rec.rms_q_err / std::max(rows_th, 1)).cwiseSqrt();

@@ -230,6 +230,8 @@ void validate(const Scenario& s) {
   const double N = t.T / t.grid_step;
   if (std::abs(N - std::round(N)) > 1e-9 * N)
     fail("time.grid_step", t.grid_step, "must divide time.T into a whole number of intervals");
+  if (t.layer_levels < 0 || t.layer_levels > kMaxLayerLevels)
+    fail("time.layer_levels", t.layer_levels, "must be in 0.." + std::to_string(kMaxLayerLevels));
   if (N > kMaxGridIntervals)
     fail("time.grid_step", t.grid_step,
          "gives more than " + std::to_string(kMaxGridIntervals) + " grid intervals over time.T");

@@ -341,10 +341,12 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
       s.controller.project_stored_estimates = c.at("projection").choice({"on", "off"}) == "on";
 
     const Field t = top.at("time");
-    t.map_with({"T", "t_h", "grid_step"});
+    t.map_with({"T", "t_h", "grid_step", "layer_levels"});
     s.time.T = t.at("T").num();
     s.time.t_h = t.at("t_h").num();
     s.time.grid_step = t.at("grid_step").num();
+    if (t.has("layer_levels"))
+      s.time.layer_levels = static_cast<int>(t.at("layer_levels").integer(0, kMaxLayerLevels));
 
     if (top.has("solver")) {
       const Field o = top.at("solver");
@@ -515,6 +517,7 @@ std::string scenario_to_yaml(const Scenario& s, const std::string& comment) {
   r["time"]["T"] = s.time.T;
   r["time"]["t_h"] = s.time.t_h;
   r["time"]["grid_step"] = s.time.grid_step;
+  r["time"]["layer_levels"] = s.time.layer_levels;
   if (s.solver.method == SolverOptions::Method::kRk4) {  // absent: bdf, the toolkit's plant
     r["solver"]["method"] = "rk4";
     r["solver"]["rk4_step"] = s.solver.rk4_step;

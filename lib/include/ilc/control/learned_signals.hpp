@@ -1,10 +1,15 @@
-// The learned signals of an iteration, sat(thetahat_k)(t) and sat(d*_k)(t), stored on a uniform
-// time grid and read back by the next iteration with linear interpolation.
+// The learned signals of an iteration, sat(thetahat_k)(t) and sat(d*_k)(t), stored at nodes in
+// time and read back by the next iteration with monotone cubic (PCHIP) interpolation.
 //
-// Why linear: it never overshoots, so an interpolated value stays within [-thetabar, thetabar]
-// (resp. [-dbar, dbar]) like the samples, and the projection inequalities (24), (26) still hold
-// between samples. The price is a kink at every sample; its effect is measured by rerunning
-// with half the grid spacing (README, "Convergence").
+// Nodes: t = 0, then h 2^-L, ..., h/4, h/2 (L = layer_levels), then the grid i h, i = 1..N.
+// Why the graded nodes: s_phi_k(0) = 0 by characteristic (a), so every theta_k(0) and dhat_k(0)
+// is 0 while just after t = 0 they hold what was learned; with grid nodes only, the next
+// iteration ramps over the whole first interval and its t = 0+ torque depends on h.
+//
+// Why PCHIP (Fritsch-Carlson slopes): on each interval it is monotone, so a value stays within
+// its two samples like linear interpolation does, and within [-thetabar, thetabar] (resp.
+// [-dbar, dbar]); the projection inequalities (24), (26) still hold between samples. Unlike
+// linear interpolation it has no slope kink at every node, which costs solver steps.
 #pragma once
 
 #include <vector>
@@ -16,29 +21,39 @@ namespace ilc {
 class LearnedSignals {
  public:
   LearnedSignals() = default;
-  // Zero signals (thetahat_{-1} = 0, d*_{-1} = 0) on the grid t_i = i T / N, i = 0..N.
-  LearnedSignals(double T, int N, int m, int n);
+  // Zero signals (thetahat_{-1} = 0, d*_{-1} = 0) on the nodes above, h = T / N.
+  LearnedSignals(double T, int N, int m, int n, int layer_levels = 0);
 
-  int num_samples() const { return N_ + 1; }
-  double time(int i) const { return T_ * i / N_; }
+  int num_samples() const { return static_cast<int>(t_.size()); }
+  double time(int i) const { return t_[static_cast<size_t>(i)]; }
+  const std::vector<double>& times() const { return t_; }
+  // The grid index of node i (node i is t = grid_index(i) h), or -1 for a layer node.
+  int grid_index(int i) const { return i == 0 ? 0 : (i <= L_ ? -1 : i - L_); }
   int m() const { return m_; }
   int n() const { return n_; }
 
-  // Stores sample i.
+  // Stores sample i. finish() must follow the last set() before the next interpolate().
   void set(int i, const Vec& theta, const Vec& dhat);
   // Sets every sample's theta to theta0 (a warm start instead of thetahat_{-1} = 0).
   void fill_theta(const Vec& theta0);
+  // Computes the interpolant's slopes from the samples.
+  void finish();
 
-  // Linear interpolation at t (clamped to [0, T]).
+  // The interpolant at t (clamped to [0, T]). Throws std::logic_error after a set() without finish().
   void interpolate(double t, Vec& theta, Vec& dhat) const;
 
   const double* theta_sample(int i) const { return &theta_[static_cast<size_t>(i) * m_]; }
   const double* d_sample(int i) const { return &d_[static_cast<size_t>(i) * n_]; }
 
  private:
-  double T_ = 0.0;
-  int N_ = 1, m_ = 0, n_ = 0;
-  std::vector<double> theta_, d_;  // row-major, one row per sample
+  int interval(double t) const;  // i with t_i <= t <= t_{i+1}
+
+  double h_ = 1.0;
+  int N_ = 1, L_ = 0, m_ = 0, n_ = 0;
+  std::vector<double> t_;
+  std::vector<double> theta_, d_;    // row-major, one row per node
+  std::vector<double> dtheta_, dd_;  // the interpolant's slopes dy/dt at the nodes
+  bool finished_ = true;
 };
 
 }  // namespace ilc

@@ -77,7 +77,6 @@ class SchemeRunner {
   IterationRecord run_iteration(int k, const Vec& r_k, bool keep_signals);
 
   const LearnedSignals& learned() const { return prev_; }
-  const std::vector<double>& grid() const { return grid_; }
 
  private:
   Scenario s_;
@@ -85,7 +84,7 @@ class SchemeRunner {
   std::shared_ptr<const Manipulator> model_;
   ClosedLoop loop_;
   std::unique_ptr<Plant> plant_;
-  std::vector<double> grid_;
+  std::vector<double> nodes_;  // the learned signals' nodes, which the plant samples
   LearnedSignals prev_, next_;
 };
 

@@ -22,6 +22,9 @@ namespace ilc {
 constexpr long kMaxIterations = 100000;
 constexpr long kMaxSeed = 9007199254740992L;  // 2^53: every seed is exact in YAML, JSON and CSV
 constexpr long kMaxGridIntervals = 1000000;
+// Graded nodes below the first grid point: 2^-30 of a grid step is already below any time scale
+// of the loop.
+constexpr int kMaxLayerLevels = 30;
 constexpr double kMaxSignalBytes = 4.0 * (1 << 30);  // stored signal tables of one run
 
 struct ArmSpec {
@@ -47,6 +50,9 @@ struct TimeSpec {
   double T = 4.0;            // s, trial length
   double t_h = 0.6;          // s, end of the initial-error correction interval
   double grid_step = 0.001;  // s, spacing of the stored learned signals and of all records
+  // The learned signals' extra nodes grid_step / 2^j, j = 1..layer_levels, in the t = 0+ layer
+  // (LearnedSignals); records stay on the grid.
+  int layer_levels = 12;
   int num_intervals() const;  // N = T / grid_step (validated to be a whole number)
 };
 
