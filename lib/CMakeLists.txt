@@ -21,6 +21,7 @@ add_library(ilc_lib
   src/control/closed_loop.cpp
   src/plant/disturbance.cpp
   src/plant/cvodes_plant.cpp
+  src/plant/sundials_fast_ops.cpp
   src/plant/rk4_plant.cpp
   src/plant/arm_ode.cpp
   src/sim/scenario.cpp

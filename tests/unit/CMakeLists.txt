@@ -13,7 +13,8 @@ set(ILC_UNIT_TESTS
   test_learned_signals
   test_closed_loop_cache
   test_sensitivity
-  test_serial_chain)
+  test_serial_chain
+  test_sundials_fast_ops)
 
 foreach(name IN LISTS ILC_UNIT_TESTS)
   add_executable(unit_${name} ${name}.cpp)
@@ -26,6 +27,10 @@ foreach(name IN LISTS ILC_UNIT_TESTS)
   add_test(NAME unit.${name} COMMAND unit_${name} --log_level=message)
   set_tests_properties(unit.${name} PROPERTIES LABELS unit TIMEOUT 300)
 endforeach()
+
+# The plant's internal replacements of SUNDIALS operations, compared with the library's own.
+target_include_directories(unit_test_sundials_fast_ops PRIVATE "${PROJECT_SOURCE_DIR}/lib/src/plant")
+target_link_libraries(unit_test_sundials_fast_ops PRIVATE SUNDIALS::cvodes)
 
 # The URDF arms of examples/urdf, and Orocos KDL (liborocos-kdl-dev, libkdl-parser-dev) as the
 # independent check of SerialChain. kdl_parser's CMake package pulls in ROS (catkin, ament,

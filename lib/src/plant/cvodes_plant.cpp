@@ -13,6 +13,8 @@
 #include <sstream>
 #include <string>
 
+#include "sundials_fast_ops.hpp"
+
 namespace ilc {
 namespace {
 
@@ -136,15 +138,18 @@ CvodesPlant::CvodesPlant(int state_dim, int quad_dim, const SolverOptions& optio
   SUNContext c = nullptr;
   if (SUNContext_Create(nullptr, &c) != 0 || !c) throw SolverError("SUNContext_Create failed");
   d.ctx.reset(c);
-  d.y.reset(N_VNew_Serial(d.nx, d.ctx.get()));
-  d.ytmp.reset(N_VNew_Serial(d.nx, d.ctx.get()));
+  // Serial vectors and the dense solver with the toolkit's compiled operations
+  // (sundials_fast_ops.hpp: Debian's SUNDIALS is built without optimisation); CVODES clones its
+  // own vectors from these.
+  d.y.reset(use_fast_serial_ops(N_VNew_Serial(d.nx, d.ctx.get())));
+  d.ytmp.reset(use_fast_serial_ops(N_VNew_Serial(d.nx, d.ctx.get())));
   if (d.nq > 0) {
-    d.yq.reset(N_VNew_Serial(d.nq, d.ctx.get()));
-    d.yqtmp.reset(N_VNew_Serial(d.nq, d.ctx.get()));
+    d.yq.reset(use_fast_serial_ops(N_VNew_Serial(d.nq, d.ctx.get())));
+    d.yqtmp.reset(use_fast_serial_ops(N_VNew_Serial(d.nq, d.ctx.get())));
   }
   d.mem.reset(CVodeCreate(CV_BDF, d.ctx.get()));
   d.A.reset(SUNDenseMatrix(d.nx, d.nx, d.ctx.get()));
-  d.LS.reset(SUNLinSol_Dense(d.y.get(), d.A.get(), d.ctx.get()));
+  d.LS.reset(use_fast_dense_ops(SUNLinSol_Dense(d.y.get(), d.A.get(), d.ctx.get())));
   if (!d.y || !d.ytmp || !d.mem || !d.A || !d.LS || (d.nq > 0 && (!d.yq || !d.yqtmp)))
     throw SolverError("CVODES: allocation of the solver failed");
   void* mem = d.mem.get();

@@ -1,0 +1,27 @@
+// Optimised operations for SUNDIALS's serial vectors and dense linear solver (internal to the
+// plant).
+//
+// Why: Debian bookworm's SUNDIALS 6.4.1 (libsundials-cvodes6 6.4.1+dfsg1-3) is built without
+// optimisation: objdump shows -O0 code, every local kept on the stack. On the paper run its
+// serial vector's loops and dense LU were 37% of all instructions, for vectors of 4 elements;
+// with these the run takes 25% fewer instructions (callgrind, `ilc simulate --scheme
+// error-tracking`: 2.53e9 against 1.90e9). These functions point an object's operation table at the same
+// arithmetic compiled with the toolkit: the same special cases and the same order of
+// operations, so every result is bit-identical to the library's (tested). The objects' content
+// and memory stay the library's own.
+#pragma once
+
+#include <nvector/nvector_serial.h>
+#include <sunlinsol/sunlinsol_dense.h>
+
+namespace ilc {
+
+// v: a serial vector (N_VNew_Serial). Clones copy the table, so every vector CVODES makes from v
+// uses the fast operations too. Returns v.
+N_Vector use_fast_serial_ops(N_Vector v);
+
+// S: a dense linear solver (SUNLinSol_Dense): its setup (LU with partial pivoting) and solve.
+// Returns S.
+SUNLinearSolver use_fast_dense_ops(SUNLinearSolver S);
+
+}  // namespace ilc
