@@ -67,9 +67,15 @@ int tune(const TuneOptions& o) {
   std::printf("%d evaluations (%d in the search; %d failed, %d over a limit), %s, %.1f s\n", r.evaluations,
               r.search_evaluations, r.failed, r.infeasible, r.stop_reason.c_str(), r.wall_seconds);
   if (!r.feasible) std::printf("no evaluated point meets every limit: %s\n", r.best.reason.c_str());
+  // Gains that fail or break a limit on draws the search never saw are not usable as they are.
+  const bool holdout_ok = !r.holdout_best || r.holdout_best->status == tuner::CandidateResult::Status::kOk;
+  if (!holdout_ok)
+    std::printf("the tuned gains %s on the held-out draws: %s\n",
+                r.holdout_best->status == tuner::CandidateResult::Status::kFailed ? "fail" : "break a limit",
+                r.holdout_best->reason.c_str());
   std::printf("tuned scenario in %s\n",
               std::filesystem::absolute(std::filesystem::path(to.out) / "tuned.yaml").string().c_str());
-  return r.feasible ? 0 : 1;
+  return r.feasible && holdout_ok ? 0 : 1;
 }
 
 }  // namespace ilc::app
