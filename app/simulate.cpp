@@ -118,7 +118,7 @@ int simulate(const SimulateOptions& o) {
     for (int j = 0; j < s.dof(); ++j) {
       double peak = 0, rate = 0, rms = 0;
       for (const auto& r : run.records) {
-        peak = std::max(peak, r.peak_abs_tau[j]);  // grid, layer nodes and solver steps: the real peak
+        peak = std::max(peak, r.peak_abs_tau[j]);  // grid, layer nodes, finer solver steps
         rate = std::max(rate, r.max_tau_rate[j]);
         rms = std::max(rms, r.rms_tau[j]);
       }

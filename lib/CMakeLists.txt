@@ -61,3 +61,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/ilcConfigVersion.cm
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/ilcConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/ilcConfigVersion.cmake
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/ilc)
+
+# The SUNDIALS operations compiled here must round as Debian's -O0 library does: no fused
+# multiply-adds (g++ contracts a * b + c by default wherever the target has FMA).
+set_source_files_properties(src/plant/sundials_fast_ops.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

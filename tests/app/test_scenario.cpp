@@ -139,6 +139,9 @@ BOOST_AUTO_TEST_CASE(other_rules) {
   expect_refused(paper_with("  store: [19, 20]", "  store: [21]"), "run.store[0] = 21: must be in 0..20");
   expect_refused(paper_with("  grid_step: 0.001", "  grid_step: 0.000001"),
                  "time.grid_step = 1e-06: gives more than 1000000 grid intervals");
+  // Absent: the default 12; 0 (grid nodes only) is allowed.
+  BOOST_TEST(parse_scenario(paper_with("  layer_levels: 12", ""), "t.yaml").time.layer_levels == 12);
+  BOOST_TEST(parse_scenario(paper_with("  layer_levels: 12", "  layer_levels: 0"), "t.yaml").time.layer_levels == 0);
   expect_refused(paper_with("  layer_levels: 12", "  layer_levels: 31"),
                  "time.layer_levels = 31: must be in 0..30");
   expect_refused(paper_with("  layer_levels: 12", "  layer_levels: 2.5"),
@@ -195,7 +198,9 @@ BOOST_AUTO_TEST_CASE(yaml_writer_round_trip_is_exact) {
   s.controller.gains.alpha = 0.1 + 0.2;  // a double with no short decimal form
   s.draws = draw_uniform(s.dof(), s.iterations, 99).r;
   s.store = {3, 7};
+  s.time.layer_levels = 5;  // not the default, so a writer that dropped it would be caught
   const Scenario back = parse_scenario(scenario_to_yaml(s, "written by a test"), "round.yaml");
+  BOOST_TEST(back.time.layer_levels == 5);
   BOOST_TEST(back.controller.gains.alpha == s.controller.gains.alpha);
   BOOST_TEST(back.store == s.store);
   BOOST_REQUIRE_EQUAL(back.draws.size(), s.draws.size());

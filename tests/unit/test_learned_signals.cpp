@@ -149,13 +149,11 @@ BOOST_AUTO_TEST_CASE(exact_at_samples) {
     for (int i = 0; i < ls.num_samples(); ++i) {
       const std::vector<double> v = read(ls, ls.time(i));
       for (int c = 0; c < kM + kN; ++c) {
-        // t_i = T i / N and the position t / h are each rounded, so the read can land ~1.5 eps i
-        // of an interval before the node, where the cubic moves by at most 3 times the
-        // neighbour difference per interval (PCHIP's slope bound); plus ~4 eps of rounding of
-        // the value. Bit-exact hits are counted and reported.
-        const double tol = 6 * kEps * (i + 1) * delta_around(s, i, c) + 4 * kEps * std::abs(s[i][c]);
+        // Tolerance 0: at a node time the position in its interval is exactly 0 or 1 (if
+        // floor(t / h) lands on the neighbouring interval, u is clamped to its end), and the
+        // cubic's terms are then exactly the sample.
         ILC_CHECK_ABS("T " << T << " N " << N << " node " << i << " component " << c, v[c],
-                      s[i][c], tol);
+                      s[i][c], 0.0);
         exact += v[c] == s[i][c];
         ++total;
       }
@@ -251,19 +249,20 @@ BOOST_AUTO_TEST_CASE(continuous_slope_at_the_nodes) {
 
 BOOST_AUTO_TEST_CASE(layer_nodes_resolve_a_fast_start) {
   // What the layer is for: a signal 0 at t = 0 and 1 from h/2^L on (every theta_k, dhat_k after
-  // the t = 0+ layer). Read at h/4 it is 1 with the layer nodes (the samples there are 1, and
-  // the monotone cubic between two equal samples is that value exactly); without them the
-  // first interval [0, h] holds only the samples 0 and 1 and the read is between them.
+  // the t = 0+ layer). Read at 0.3 h, between the layer nodes h/4 and h/2, it is 1 with the
+  // layer nodes (both samples there are 1, and the monotone cubic between two equal samples is
+  // that value exactly); without them the first interval [0, h] holds only the samples 0 and 1
+  // and the read is between them.
   for (int L : {0, 8}) {
     LearnedSignals ls(1.0, 100, kM, kN, L);
     for (int i = 1; i < ls.num_samples(); ++i) ls.set(i, Vec::Ones(kM), Vec::Ones(kN));
     ls.finish();
-    const double v = read(ls, 0.01 / 4)[0];
+    const double v = read(ls, 0.3 * 0.01)[0];
     if (L > 0)
       BOOST_CHECK_EQUAL(v, 1.0);
     else
       BOOST_CHECK_LT(v, 0.9);
-    BOOST_TEST_MESSAGE("L = " << L << ": read at h/4 " << v);
+    BOOST_TEST_MESSAGE("L = " << L << ": read at 0.3 h " << v);
   }
 }
 
@@ -283,9 +282,8 @@ BOOST_AUTO_TEST_CASE(clamped_outside_0_T) {
   for (double t : {T, T * (1 + 4 * kEps), T + 0.001, 7.0, 1e300}) {
     const std::vector<double> v = read(ls, t);
     for (int c = 0; c < kM + kN; ++c) {
-      // u = 1 on the last node: the cubic's terms sum to b up to a few roundings.
-      ILC_CHECK_ABS("t " << t << " component " << c, v[c], s[last][c],
-                    4 * kEps * (std::abs(s[last][c]) + std::abs(s[last - 1][c])));
+      // u = 1 on the last interval: exactly the last sample (tolerance 0).
+      ILC_CHECK_ABS("t " << t << " component " << c, v[c], s[last][c], 0.0);
       exact_end += v[c] == s[last][c];
     }
   }
@@ -327,9 +325,10 @@ BOOST_AUTO_TEST_CASE(never_outside_the_samples_range) {
       const std::vector<double> v = read(ls, t);
       const int i = interval_of(ls, t);
       for (int c = 0; c < kM + kN; ++c) {
-        // The two samples of the interval holding t (one more on each side for index rounding).
+        // The two samples of the interval holding t (found by search; at a node either
+        // neighbouring interval gives that node's sample).
         double lo = s[i][c], hi = s[i][c];
-        for (int j = std::max(0, i - 1); j <= std::min(K - 1, i + 2); ++j)
+        for (int j = i; j <= std::min(K - 1, i + 1); ++j)
           lo = std::min(lo, s[j][c]), hi = std::max(hi, s[j][c]);
         ++reads;
         const bool outside = !(v[c] >= lo && v[c] <= hi) || (pass < 2 && std::abs(v[c]) > bar);
@@ -371,4 +370,31 @@ BOOST_AUTO_TEST_CASE(last_sample_read_back_within_thetabar) {
                                << ", expected the last sample " << bar
                                << " (tolerance 0; thetabar " << bar << ")");
   }
+}
+
+BOOST_AUTO_TEST_CASE(one_grid_interval_and_the_first_grid_step) {
+  // N = 1: two nodes without the layer (the linear case of PCHIP), L + 2 with it; reads just
+  // below h and in [h/2, h) use the interval that holds them (search, independent of the lookup).
+  std::mt19937_64 gen(707);
+  for (int L : {0, 1, 6}) {
+    LearnedSignals ls(0.5, 1, kM, kN, L);
+    BOOST_REQUIRE_EQUAL(ls.num_samples(), L + 2);
+    const Samples s = fill_random(ls, gen, -3, 3);
+    for (double t : {0.0, 0.5 * std::nextafter(0.5, 0.0), 0.25, 0.3, std::nextafter(0.5, 0.0), 0.5}) {
+      const std::vector<double> v = read(ls, t);
+      const int i = interval_of(ls, t);
+      for (int c = 0; c < kM + kN; ++c) {
+        const double lo = std::min(s[i][c], s[i + 1][c]), hi = std::max(s[i][c], s[i + 1][c]);
+        BOOST_CHECK_MESSAGE(v[c] >= lo && v[c] <= hi, "L " << L << " t " << t << " component " << c
+                                                           << ": " << v[c] << " outside [" << lo << ", " << hi << "]");
+        if (L == 0)  // two nodes: the line through them, to rounding of the four cubic terms
+          ILC_CHECK_ABS("L 0 t " << t << " component " << c, v[c],
+                        s[0][c] + (s[1][c] - s[0][c]) * (t / 0.5), 8 * kEps * (std::abs(s[0][c]) + std::abs(s[1][c])));
+      }
+    }
+  }
+  BOOST_CHECK_THROW(LearnedSignals(1.0, 4, kM, kN, 61), std::invalid_argument);
+  const LearnedSignals empty;
+  Vec th(kM), d(kN);
+  BOOST_CHECK_THROW(empty.interpolate(0.1, th, d), std::logic_error);
 }

@@ -8,8 +8,8 @@ namespace ilc {
 
 LearnedSignals::LearnedSignals(double T, int N, int m, int n, int layer_levels)
     : h_(T / N), N_(N), L_(layer_levels), m_(m), n_(n) {
-  if (N < 1 || layer_levels < 0 || !(T > 0))
-    throw std::invalid_argument("LearnedSignals: needs T > 0, N >= 1, layer_levels >= 0");
+  if (N < 1 || layer_levels < 0 || layer_levels > 60 || !(T > 0))
+    throw std::invalid_argument("LearnedSignals: needs T > 0, N >= 1, layer_levels in 0..60");
   t_.reserve(static_cast<size_t>(N + 1 + L_));
   t_.push_back(0.0);
   for (int l = L_; l >= 1; --l) t_.push_back(std::ldexp(h_, -l));
@@ -35,6 +35,8 @@ void LearnedSignals::fill_theta(const Vec& theta0) {
 
 namespace {
 
+inline int sign(double v) { return (v > 0) - (v < 0); }
+
 // Fritsch-Carlson slopes of the PCHIP interpolant (Fritsch & Butland's weighted harmonic mean
 // inside, SciPy's PchipInterpolator's one-sided three-point rule at the ends), for the w columns
 // of the row-major y on the nodes t.
@@ -52,7 +54,7 @@ void pchip_slopes(const std::vector<double>& t, const std::vector<double>& y, in
     }
     for (int i = 1; i + 1 < K; ++i) {
       const double a = delta(i - 1), b = delta(i);
-      if (a * b <= 0) {
+      if (sign(a) != sign(b) || a == 0 || b == 0) {  // signs, not a * b: that underflows
         D(i, c) = 0.0;
       } else {
         const double w1 = 2 * H(i) + H(i - 1), w2 = H(i) + 2 * H(i - 1);
@@ -61,8 +63,8 @@ void pchip_slopes(const std::vector<double>& t, const std::vector<double>& y, in
     }
     auto edge = [](double h0, double h1, double d0, double d1) {
       const double s = ((2 * h0 + h1) * d0 - h0 * d1) / (h0 + h1);
-      if (s * d0 <= 0) return 0.0;
-      if (d0 * d1 < 0 && std::abs(s) > 3 * std::abs(d0)) return 3 * d0;
+      if (sign(s) != sign(d0)) return 0.0;
+      if (sign(d0) != sign(d1) && std::abs(s) > 3 * std::abs(d0)) return 3 * d0;
       return s;
     };
     D(0, c) = edge(H(0), H(1), delta(0), delta(1));
@@ -97,7 +99,8 @@ int LearnedSignals::interval(double t) const {
 }
 
 void LearnedSignals::interpolate(double t, Vec& theta, Vec& dhat) const {
-  if (!finished_) throw std::logic_error("LearnedSignals: set() without finish() before interpolate()");
+  if (!finished_ || t_.empty())
+    throw std::logic_error("LearnedSignals: interpolate() needs nodes, and finish() after the last set()");
   t = std::clamp(t, 0.0, t_.back());
   const int i = interval(t);
   const double t0 = t_[static_cast<size_t>(i)], H = t_[static_cast<size_t>(i + 1)] - t0;

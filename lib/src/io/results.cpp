@@ -63,7 +63,7 @@ json scenario_json(const Scenario& s) {
         {"rectify_regressor", s.controller.rectify_regressor_as_printed ? "as-printed" : "sliding"},
         {"desired_error", s.controller.desired_error_from_initial_error ? "from-initial-error" : "zero"},
         {"projection", s.controller.project_stored_estimates ? "on" : "off"}}},
-      {"time", {{"T", s.time.T}, {"t_h", s.time.t_h}, {"grid_step", s.time.grid_step}}},
+      {"time", {{"T", s.time.T}, {"t_h", s.time.t_h}, {"grid_step", s.time.grid_step}, {"layer_levels", s.time.layer_levels}}},
       {"solver", {{"method", s.solver.method == SolverOptions::Method::kRk4 ? "rk4" : "bdf"},
                   {"rk4_step", s.solver.rk4_step}, {"rtol", s.solver.rtol}, {"atol", s.solver.atol},
                   {"max_step", s.solver.max_step}, {"max_steps", s.solver.max_steps},

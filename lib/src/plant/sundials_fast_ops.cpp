@@ -217,8 +217,8 @@ realtype min_quotient(N_Vector num, N_Vector den) {
     if (first) {
       m = q;
       first = false;
-    } else if (q < m) {
-      m = q;
+    } else {
+      m = m < q ? m : q;  // SUNMIN(m, q), ties and NaN included
     }
   }
   return m;
@@ -287,14 +287,19 @@ int dense_solve(SUNLinearSolver S, SUNMatrix A, N_Vector x, N_Vector b, realtype
 }  // namespace
 
 SUNLinearSolver use_fast_dense_ops(SUNLinearSolver S) {
-  if (!S) return S;
+  // Only a SUNDIALS dense solver with the library's own operations: what these reproduce.
+  if (!S || SUNLinSolGetID(S) != SUNLINEARSOLVER_DENSE || S->ops->setup != SUNLinSolSetup_Dense ||
+      S->ops->solve != SUNLinSolSolve_Dense)
+    return S;
   S->ops->setup = dense_setup;
   S->ops->solve = dense_solve;
   return S;
 }
 
 N_Vector use_fast_serial_ops(N_Vector v) {
-  if (!v) return v;
+  // Only a serial vector with the library's own operations: what these reproduce.
+  if (!v || N_VGetVectorID(v) != SUNDIALS_NVEC_SERIAL || v->ops->nvlinearsum != N_VLinearSum_Serial)
+    return v;
   N_Vector_Ops o = v->ops;
   o->nvlinearsum = linear_sum;
   o->nvconst = constant;

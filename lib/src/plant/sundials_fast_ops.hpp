@@ -16,6 +16,7 @@
 
 namespace ilc {
 
+// Objects of another type, or whose operations are not the library's, are left as they are.
 // v: a serial vector (N_VNew_Serial). Clones copy the table, so every vector CVODES makes from v
 // uses the fast operations too. Returns v.
 N_Vector use_fast_serial_ops(N_Vector v);

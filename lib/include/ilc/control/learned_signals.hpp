@@ -2,9 +2,10 @@
 // time and read back by the next iteration with monotone cubic (PCHIP) interpolation.
 //
 // Nodes: t = 0, then h 2^-L, ..., h/4, h/2 (L = layer_levels), then the grid i h, i = 1..N.
-// Why the graded nodes: s_phi_k(0) = 0 by characteristic (a), so every theta_k(0) and dhat_k(0)
-// is 0 while just after t = 0 they hold what was learned; with grid nodes only, the next
-// iteration ramps over the whole first interval and its t = 0+ torque depends on h.
+// Why the graded nodes: s_phi_k(0) = 0 by characteristic (a), so nothing is learned at t = 0
+// (theta_k(0), dhat_k(0) stay at their start, 0 from thetahat_{-1} = 0) while just after t = 0
+// they hold what was learned; with grid nodes only, the next iteration ramps over the whole first
+// interval and its t = 0+ torque depends on h.
 //
 // Why PCHIP (Fritsch-Carlson slopes): on each interval it is monotone, so a value stays within
 // its two samples like linear interpolation does, and within [-thetabar, thetabar] (resp.

@@ -1,8 +1,9 @@
 // Classical fourth-order Runge-Kutta with a fixed step, the integrator most ILC papers use: the
 // comparison plant of bench/peers, so that "adaptive BDF against fixed-step RK4 at equal
 // accuracy" is measured on the same closed loop. The step divides the grid spacing, so every
-// grid point is a step end and is sampled exactly. No error control: accuracy is the user's to
-// check (the benchmark does, against a tight CVODES reference).
+// grid point is a step end and is sampled exactly; between sampled points closer than the step
+// (the learned signals' t = 0+ layer nodes) it takes one step each. No error control: accuracy
+// is the user's to check (the benchmark does, against a tight CVODES reference).
 #pragma once
 
 #include <vector>

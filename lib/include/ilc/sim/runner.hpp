@@ -31,8 +31,9 @@ struct IterationRecord {
   Vec max_abs_q_err, max_abs_dq_err;  // per joint, max |q~|, |dq~| on [t_h, T]
   Vec max_abs_s;                   // per joint, max |s| on [0, T] (claim (35))
   Vec max_abs_tau;                 // per joint, max |tau| on [0, T], over the grid points
-  // per joint, max |tau| over the grid points and the ends of the solver's steps between them
-  // where it steps finer than the grid: the peak a grid misses in a fast transient (t = 0+)
+  // per joint, max |tau| over the grid points, the learned signals' t = 0+ layer nodes and the
+  // ends of the solver's steps shorter than the node interval they end in: the peak a grid
+  // misses in a fast transient (what limits.torque is checked against)
   Vec peak_abs_tau;
   Vec rms_q_err, rms_dq_err;       // per joint, RMS of q~, dq~ over the grid points in [t_h, T]
   double max_norm_q_err = 0.0;     // max ||q~(t)|| (Euclidean) on [t_h, T]
