@@ -95,7 +95,8 @@ int main(int argc, char** argv) {
       "common random draws under the scenario's limits; re-check the best point at a tolerance ten\n"
       "times tighter; compare it with the scenario's gains on held-out draws. Writes history.csv (as\n"
       "it goes), tuned.yaml, summary.json, convergence.png and tuned_simulation/. Exit codes: 0 tuned\n"
-      "gains within every limit, 1 no evaluated point meets the limits, 2 bad input, 3 could not complete.");
+      "gains within every limit, 1 no evaluated point meets the limits or the tuned gains fail or break\n"
+      "a limit on a held-out draw (the reason is printed), 2 bad input, 3 could not complete.");
   t->add_option("scenario", tun.scenario, "Scenario YAML file with a tuning section (default: the embedded paper scenario)")
       ->check(CLI::ExistingFile);
   t->add_option("--algorithm", tun.algorithm,
