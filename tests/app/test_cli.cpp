@@ -86,6 +86,25 @@ std::string without_wall_time(const std::string& csv) {
 
 bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
 
+// ilc identify on a URDF arm's scenario: every estimate of its num_params base parameters within
+// 5 of its standard errors of the truth (4.4 sigma has a 1e-5 chance per parameter if the
+// standard errors are right: a failure means they are not). Returns the program's output.
+std::string check_identify_within_5_se(const std::string& scenario, const std::string& out, size_t num_params) {
+  Result ri = run("identify " + scenario + " --no-compare --no-plots --out " + out);
+  BOOST_TEST(ri.code == 0, ri.output);
+  std::ifstream rin(fs::path(out) / "report.json");
+  const nlohmann::json rep = nlohmann::json::parse(rin);
+  for (const auto& e : rep["estimates"]) {
+    BOOST_REQUIRE_EQUAL(e["theta"].size(), num_params);
+    for (size_t p = 0; p < num_params; ++p) {
+      const double z = (e["theta"][p].get<double>() - rep["truth"][p].get<double>()) /
+                       e["std_error"][p].get<double>();
+      BOOST_TEST(std::abs(z) < 5.0, e["method"] << " parameter " << p << ": " << z << " standard errors off");
+    }
+  }
+  return ri.output;
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(help_explains_every_option) {
@@ -292,22 +311,8 @@ BOOST_AUTO_TEST_CASE(urdf_arm_in_a_scenario) {
   refused("tip_link: link2", "tip_link: link9", "link9");
   refused("planar_2link.urdf", "no_such_arm.urdf", "arm.file");
   refused("gravity: [0, -9.8, 0]", "gravity: [0, -9.8]", "arm.gravity");
-  // ilc identify on the URDF arm identifies its six base parameters (ZZ1R, MX1R, MY1, ZZ2, MX2,
-  // MY2); each estimate within 5 of its standard errors of the truth (4.4 sigma has a 1e-5
-  // chance per parameter if the standard errors are right: a failure means they are not)
-  Result ri = run("identify " + scenario + " --no-compare --no-plots --out " + (d / "id"));
-  BOOST_TEST(ri.code == 0, ri.output);
-  std::ifstream rin(d / "id/report.json");
-  const nlohmann::json rep = nlohmann::json::parse(rin);
-  BOOST_TEST_MESSAGE("identify on the URDF arm: " << ri.output);
-  for (const auto& e : rep["estimates"]) {
-    BOOST_REQUIRE_EQUAL(e["theta"].size(), 6u);
-    for (int p = 0; p < 6; ++p) {
-      const double z = (e["theta"][p].get<double>() - rep["truth"][p].get<double>()) /
-                       e["std_error"][p].get<double>();
-      BOOST_TEST(std::abs(z) < 5.0, e["method"] << " parameter " << p << ": " << z << " standard errors off");
-    }
-  }
+  // ilc identify on the URDF arm: its six base parameters (ZZ1R, MX1R, MY1, ZZ2, MX2, MY2)
+  BOOST_TEST_MESSAGE("identify on the URDF arm: " << check_identify_within_5_se(scenario, d / "id", 6));
   // the standard set is refused: it is never identifiable
   std::string st = y;
   st.replace(st.find("gravity: [0, -9.8, 0]"), 21, "gravity: [0, -9.8, 0]\n  parameters: standard");
@@ -391,16 +396,5 @@ BOOST_AUTO_TEST_CASE(every_command_runs_on_a_3dof_urdf_arm) {
   BOOST_TEST(rf.code == 2);
   BOOST_TEST(contains(rf.output, "arm.friction = simulate"), rf.output);
 
-  Result ri = run("identify " + scenario + " --no-compare --no-plots --out " + (d / "id"));
-  BOOST_TEST(ri.code == 0, ri.output);
-  std::ifstream rin(d / "id/report.json");
-  const nlohmann::json rep = nlohmann::json::parse(rin);
-  for (const auto& e : rep["estimates"]) {
-    BOOST_REQUIRE_EQUAL(e["theta"].size(), 15u);
-    for (int p = 0; p < 15; ++p) {
-      const double z = (e["theta"][p].get<double>() - rep["truth"][p].get<double>()) /
-                       e["std_error"][p].get<double>();
-      BOOST_TEST(std::abs(z) < 5.0, e["method"] << " parameter " << p << ": " << z << " standard errors off");
-    }
-  }
+  check_identify_within_5_se(scenario, d / "id", 15);  // the 3-DOF arm's 15 base parameters
 }

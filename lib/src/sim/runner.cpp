@@ -46,7 +46,6 @@ SchemeRunner::SchemeRunner(const Scenario& s, Scheme scheme, const RunOptions& o
   }
   prev_.finish();
   next_ = prev_;
-  nodes_ = prev_.times();
   plant_->set_deadline(options.deadline);
 }
 
@@ -104,7 +103,7 @@ IterationRecord SchemeRunner::run_iteration(int k, const Vec& r_k, bool keep_sig
     rec.peak_abs_tau = rec.peak_abs_tau.cwiseMax(loop_.point().tau.cwiseAbs());
   };
   // The plant samples every node of the learned signals; records are kept at the grid points.
-  plant_->integrate(loop_, x0.data(), nodes_, [&](int node, double t, const double* x, const double* q) {
+  plant_->integrate(loop_, x0.data(), prev_.times(), [&](int node, double t, const double* x, const double* q) {
     for (int c = 0; c < 2 * n; ++c)
       if (!std::isfinite(x[c]))
         throw SolverError("the state became non-finite at t = " + std::to_string(t) +

@@ -85,7 +85,6 @@ class SchemeRunner {
   std::shared_ptr<const Manipulator> model_;
   ClosedLoop loop_;
   std::unique_ptr<Plant> plant_;
-  std::vector<double> nodes_;  // the learned signals' nodes, which the plant samples
   LearnedSignals prev_, next_;
 };
 
