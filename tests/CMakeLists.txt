@@ -12,6 +12,8 @@ add_subdirectory(identify)
 add_test(NAME peers.check_rhs COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/peers/check_rhs.py)
 # ... and the same iterations: both schemes of a short paper scenario at rtol 1e-10, to 1e-6.
 add_test(NAME peers.agreement COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/peers/check_agreement.py $<TARGET_FILE:ilc>)
+# ... and the benchmark driver's own logic (scenario rewriting, the equal-accuracy counterpart).
+add_test(NAME peers.bench_driver COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/bench/peers/test_bench_peers.py)
 
 # The installed CMake package works for an outside project (find_package(ilc), ilc::ilc).
 add_test(NAME package.find_package
