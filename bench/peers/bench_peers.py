@@ -217,6 +217,8 @@ def main():
     tmp = tempfile.mkdtemp(prefix="ilc_peers_")
     try:
         bench(a, ilc, text, ref_text, check_text, rtol, atol, gains, tmp)
+    except RuntimeError as e:  # a run that failed: its command and the end of its stderr, no table
+        sys.exit(f"bench_peers: {e}")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
 
