@@ -4,24 +4,25 @@ paper scenario (both schemes, 21 iterations, the same draws):
 
   toolkit      ilc simulate (CVODES BDF, the scenario's rtol/atol, 1e-7/1e-9 for the paper)
   RK4          the toolkit's own closed loop on a fixed-step RK4 plant (solver.method: rk4) at the
-               largest step of 1, 1/2, 1/4, ... ms whose final-iteration error against the
+               largest step of 1, 1/2, 1/3, 1/4, ... ms whose final-iteration error against the
                reference is no worse than the toolkit's
   SciPy        bench/peers/scipy_peer.py, solve_ivp LSODA and BDF at the toolkit's rtol/atol
 
 and, since "equal accuracy" is a point on two curves, the work-precision ladders of both plants:
-the toolkit at rtol 1e-5 ... 1e-9 (atol in the scenario's ratio to rtol) and RK4 at 1 ... 1/32 ms,
-each point's error and median wall time, and for each point of one ladder the cheapest point of
-the other that is at least as accurate (measured points, no interpolation).
+the toolkit at rtol 1e-5 ... 1e-9 (atol in the scenario's ratio to rtol) and RK4 at 1, 1/2, 1/3,
+1/4, ... 1/32 ms (steps that divide the 1 ms grid), each point's error and median wall time, and
+for each point of one ladder the cheapest point of the other that is at least as accurate
+(measured points, no interpolation).
 
 Accuracy is measured against a reference: the toolkit at rtol 1e-12, atol 1e-14 (rtol 1e-10 was
 itself off by 1e-7 on the paper run's final metrics); the run at rtol 1e-11 against it is printed
-as an estimate of the reference's own error. Agreement is
-the relative difference of the final-iteration metrics (J_20, max|q~_j| on [t_h, T]) from the
-toolkit's; the ladder also gives the worst relative error of those metrics over every iteration.
-Wall times are the integration loops' own (summary.json / the peer's JSON), not process
-start-up; peak memory is each process's maximum resident set; right-hand-side evaluations
-include those of the finite-difference Jacobians on both sides. The toolkit and RK4 runs are
-interleaved (one run of every setting, then the next round), so machine noise falls on all alike.
+as an estimate of the reference's own error. Agreement is the relative difference of the
+final-iteration metrics (J_20, max|q~_j| on [t_h, T]) from the toolkit's; the ladder also gives
+the worst relative error of those metrics over every iteration. Wall times are the integration
+loops' own (summary.json / the peer's JSON), not process start-up; peak memory is each process's
+maximum resident set; right-hand-side evaluations include those of the finite-difference
+Jacobians on both sides. The toolkit and RK4 runs are interleaved (one run of every setting, then
+the next round), so machine noise falls on all alike.
 
     sh bench/peers/setup.sh && python3 bench/peers/bench_peers.py [--build build] [--runs 5]
         [--scipy-runs 2] [--scenario FILE] [--gains mu=..,phi=..] [--out results/peers]
@@ -50,7 +51,7 @@ ROOT = os.path.dirname(os.path.dirname(HERE))
 SCENARIO = os.path.join(ROOT, "examples", "paper_2link", "scenario.yaml")
 SCHEMES = ("error-tracking", "initial-rectifying")
 RTOL_LADDER = (1e-5, 3e-6, 1e-6, 3e-7, 1e-7, 3e-8, 1e-8, 3e-9, 1e-9)
-RK4_STEPS_MS = (1.0, 0.5, 0.25, 0.125, 0.0625, 0.03125)
+RK4_STEPS_MS = (1.0, 0.5, 1 / 3, 0.25, 0.125, 0.0625, 0.03125)  # each divides the 1 ms grid
 
 
 def run(cmd):
@@ -65,35 +66,57 @@ def run(cmd):
     return usage.ru_maxrss / 1024.0
 
 
-def scenario_with(text, solver_lines):
-    """The scenario with extra lines at the top of its solver section."""
-    marker = "\nsolver:"
-    i = text.index(marker)
-    j = text.index("\n", i + 1)
-    return text[: j + 1] + "".join(f"  {l}\n" for l in solver_lines) + text[j + 1:]
+def section_body(text, section):
+    """(start, end) of the lines of a top-level YAML section: those after 'section:' that are
+    indented, comments or blank."""
+    m = re.search(rf"(?m)^{re.escape(section)}:.*\n((?:[ #].*\n|\n)*)", text)
+    if not m:
+        raise ValueError(f"the scenario has no '{section}:' section")
+    return m.start(1), m.end(1)
+
+
+def set_key(text, section, key, value, insert=False):
+    """The scenario with the section's line '  key: ...' given value (its comment kept). A key
+    the section lacks is an error, or with insert=True a new first line of the section; a key
+    given twice is an error."""
+    a, b = section_body(text, section)
+    body = text[a:b]
+    body, n = re.subn(rf"(?m)^(  {re.escape(key)}: )[^#\n]*?(\s*#.*)?$",
+                      lambda m: m.group(1) + repr(value) + (m.group(2) or ""), body)
+    if n == 0 and insert:
+        body, n = f"  {key}: {value!r}\n" + body, 1
+    if n != 1:
+        raise ValueError(f"the {section} section has {'no' if n == 0 else str(n)} lines '  {key}: ...'")
+    return text[:a] + body + text[b:]
+
+
+def get_key(text, section, key):
+    """The value of the section's line '  key: value' (comment stripped) as a float."""
+    a, b = section_body(text, section)
+    m = re.findall(rf"(?m)^  {re.escape(key)}: ([^#\n]*)", text[a:b])
+    if len(m) != 1:
+        raise ValueError(f"the {section} section has {len(m) or 'no'} lines '  {key}: ...'")
+    try:
+        return float(m[0])
+    except ValueError:
+        raise ValueError(f"{section}.{key} is not a number: {m[0].strip()!r}") from None
 
 
 def with_tolerances(text, rtol, atol):
-    """The scenario with its solver's rtol and atol lines replaced."""
-    text, nr = re.subn(r"(?m)^  rtol: .*$", f"  rtol: {rtol!r}", text)
-    text, na = re.subn(r"(?m)^  atol: .*$", f"  atol: {atol!r}", text)
-    if nr != 1 or na != 1:
-        raise ValueError("the scenario needs exactly one '  rtol:' and one '  atol:' line in its solver section")
-    return text
+    """The scenario with its solver's rtol and atol replaced."""
+    return set_key(set_key(text, "solver", "rtol", rtol), "solver", "atol", atol)
+
+
+def with_rk4(text, step):
+    """The scenario on the fixed-step RK4 plant, step in seconds."""
+    return set_key(set_key(text, "solver", "method", "rk4", insert=True), "solver", "rk4_step", step, insert=True)
 
 
 def with_gains(text, gains):
     """The scenario with controller lines '  key: value' replaced; gains: {key: value}."""
-    m = re.search(r"(?m)^controller:.*\n((?:[ #].*\n|\n)*)", text)
-    if not m:
-        raise ValueError("the scenario has no 'controller:' section")
-    section = m.group(1)
     for key, value in gains.items():
-        section, n = re.subn(rf"(?m)^(  {re.escape(key)}: )[^#\n]*?(\s*#.*)?$",
-                             lambda m: m.group(1) + repr(value) + (m.group(2) or ""), section)
-        if n != 1:
-            raise ValueError(f"--gains: the controller section has no line '  {key}: ...'")
-    return text[: m.start(1)] + section + text[m.end(1):]
+        text = set_key(text, "controller", key, value)
+    return text
 
 
 def parse_gains(spec):
@@ -180,6 +203,21 @@ def cpu_model():
         return "unknown"
 
 
+def equal_accuracy(ladder):
+    """For every point of each ladder ({name: {"kind": "toolkit"|"rk4", "error", "median"}}), the
+    cheapest point of the other at least as accurate: rows (point, counterpart or None, toolkit
+    time / RK4 time or None), RK4's points first."""
+    pts = {kind: [(n, p["error"], p["median"]) for n, p in ladder.items() if p["kind"] == kind]
+           for kind in ("toolkit", "rk4")}
+    rows = []
+    for kind, other in (("rk4", "toolkit"), ("toolkit", "rk4")):
+        for point in pts[kind]:
+            c = cheapest_as_accurate(point[1], pts[other])
+            tk, rk = (c, point) if kind == "rk4" else (point, c)
+            rows.append((point, c, tk[2] / rk[2] if c else None))
+    return rows
+
+
 def write_atomically(path, content):
     with open(path + ".tmp", "w") as f:
         f.write(content)
@@ -206,18 +244,17 @@ def main():
         gains = parse_gains(a.gains)
         if gains:
             text = with_gains(text, gains)
-        rtol = float(re.search(r"(?m)^  rtol: (.*)$", text).group(1).split("#")[0])
-        atol = float(re.search(r"(?m)^  atol: (.*)$", text).group(1).split("#")[0])
+        rtol, atol = get_key(text, "solver", "rtol"), get_key(text, "solver", "atol")
         # The reference is the scenario at rtol 1e-12, atol 1e-14, whatever its own tolerances;
         # rtol 1e-11 estimates its error.
         ref_text = with_tolerances(text, 1.0e-12, 1.0e-14)
         check_text = with_tolerances(text, 1.0e-11, 1.0e-13)
-    except (ValueError, AttributeError) as e:
-        sys.exit(f"bench_peers: {a.scenario}: {e if isinstance(e, ValueError) else 'no rtol/atol line'}")
+    except ValueError as e:
+        sys.exit(f"bench_peers: {a.scenario}: {e}")
     tmp = tempfile.mkdtemp(prefix="ilc_peers_")
     try:
         bench(a, ilc, text, ref_text, check_text, rtol, atol, gains, tmp)
-    except RuntimeError as e:  # a run that failed: its command and the end of its stderr, no table
+    except (RuntimeError, ValueError) as e:  # a run that failed: its command and stderr's end; no table
         sys.exit(f"bench_peers: {e}")
     finally:
         shutil.rmtree(tmp, ignore_errors=True)
@@ -241,9 +278,12 @@ def bench(a, ilc, text, ref_text, check_text, rtol, atol, gains, tmp):
     # The settings of both ladders; the scenario's own rtol is the toolkit's row of the main table.
     settings = {}  # name -> (kind, parameter, yaml path)
     for r in sorted(set(RTOL_LADDER) | {rtol}, reverse=True):
-        settings[f"toolkit rtol {r:g}"] = ("toolkit", r, write(f"tk_{r:g}", with_tolerances(text, r, r * atol / rtol)))
+        t = text if r == rtol else with_tolerances(text, r, r * atol / rtol)  # the scenario's own, exactly
+        settings[f"toolkit rtol {r:g}"] = ("toolkit", r, write(f"tk_{len(settings)}", t))
     for ms in RK4_STEPS_MS:
-        settings[f"RK4 {ms:g} ms"] = ("rk4", ms, write(f"rk4_{ms:g}", scenario_with(text, ["method: rk4", f"rk4_step: {ms / 1000!r}"])))
+        settings[f"RK4 {ms:.4g} ms"] = ("rk4", ms, write(f"rk4_{len(settings)}", with_rk4(text, ms / 1000)))
+    if len(settings) != len(set(RTOL_LADDER) | {rtol}) + len(RK4_STEPS_MS):
+        raise ValueError(f"the scenario's rtol {rtol!r} prints as a ladder point's name")
     main_tk = f"toolkit rtol {rtol:g}"
     results = {name: [] for name in settings}
     failed = {}
@@ -315,24 +355,21 @@ def bench(a, ilc, text, ref_text, check_text, rtol, atol, gains, tmp):
           "|---|---|---|---|---|"]
     for name in settings:
         if name in failed:
-            wp.append(f"| {name} | failed: {failed[name]} | | | |")
+            msg = failed[name].replace("|", "\\|")  # inside a table cell
+            wp.append(f"| {name} | failed: {msg} | | | |")
             continue
         p = ladder[name]
         wp.append(f"| {name} | {p['median']:.3f} s ({min(p['walls']):.3f}-{max(p['walls']):.3f}) | {p['rhs']:,} | "
                   f"{p['error']:.2e} | {p['error_all']:.2e} |")
-    pts = {kind: [(n, p["error"], p["median"]) for n, p in ladder.items() if p["kind"] == kind] for kind in ("toolkit", "rk4")}
     eq = ["", "At equal accuracy (final-iteration error; the cheapest measured point of the other ladder at least as accurate):", "",
           "| point | its error | its wall time | cheapest at least as accurate | its error | its wall time | toolkit time / RK4 time |",
           "|---|---|---|---|---|---|---|"]
-    for kind, other in (("rk4", "toolkit"), ("toolkit", "rk4")):
-        for name, err, wall in pts[kind]:
-            c = cheapest_as_accurate(err, pts[other])
-            if c is None:
-                eq.append(f"| {name} | {err:.2e} | {wall:.3f} s | none in the measured {other} ladder | | | |")
-                continue
-            ratio = wall / c[2] if kind == "toolkit" else c[2] / wall
-            eq.append(f"| {name} | {err:.2e} | {wall:.3f} s | {c[0]} | {c[1]:.2e} | {c[2]:.3f} s | {ratio:.2f} |")
-            out["equal_accuracy"].append({"point": name, "counterpart": c[0], "toolkit_over_rk4": ratio})
+    for (name, err, wall), c, ratio in equal_accuracy(ladder):
+        if c is None:
+            eq.append(f"| {name} | {err:.2e} | {wall:.3f} s | none in the measured ladder | | | |")
+            continue
+        eq.append(f"| {name} | {err:.2e} | {wall:.3f} s | {c[0]} | {c[1]:.2e} | {c[2]:.3f} s | {ratio:.2f} |")
+        out["equal_accuracy"].append({"point": name, "counterpart": c[0], "toolkit_over_rk4": ratio})
     text_out = "\n".join([f"Machine: {machine}", ""] + table + [""] + notes + wp + eq) + "\n"
     print(text_out)
     os.makedirs(a.out, exist_ok=True)
