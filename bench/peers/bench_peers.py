@@ -271,9 +271,12 @@ def bench(a, ilc, text, ref_text, check_text, rtol, atol, gains, tmp):
     print("bench_peers: reference runs (rtol 1e-12 and 1e-11) ...", file=sys.stderr)
     ref_run = toolkit(ilc, write("reference", ref_text), os.path.join(tmp, "ref"))
     ref, ref_all = metrics(ref_run["final"]), metrics_all(ref_run["iterations"])
-    check_run = toolkit(ilc, write("reference_check", check_text), os.path.join(tmp, "run"))
-    ref_err = (max(rel(metrics(check_run["final"]), ref).values()),
-               max(rel(metrics_all(check_run["iterations"]), ref_all).values()))
+
+    def worst_errors(run):  # against the reference: (final iteration, every iteration)
+        return (max(rel(metrics(run["final"]), ref).values()),
+                max(rel(metrics_all(run["iterations"]), ref_all).values()))
+
+    ref_err = worst_errors(toolkit(ilc, write("reference_check", check_text), os.path.join(tmp, "run")))
 
     # The settings of both ladders; the scenario's own rtol is the toolkit's row of the main table.
     settings = {}  # name -> (kind, parameter, yaml path)
@@ -305,11 +308,10 @@ def bench(a, ilc, text, ref_text, check_text, rtol, atol, gains, tmp):
         if name in failed:
             continue
         walls = [r["wall"] for r in rs]
+        err, err_all = worst_errors(rs[0])
         ladder[name] = {"kind": settings[name][0], "parameter": settings[name][1], "walls": walls,
                         "median": statistics.median(walls), "rhs": rs[0]["rhs"],
-                        "peak_mib": max(r["mem"] for r in rs),
-                        "error": max(rel(metrics(rs[0]["final"]), ref).values()),
-                        "error_all": max(rel(metrics_all(rs[0]["iterations"]), ref_all).values())}
+                        "peak_mib": max(r["mem"] for r in rs), "error": err, "error_all": err_all}
     tk = results[main_tk]
     tk_err = ladder[main_tk]["error"]
     notes = [f"reference: the toolkit at rtol 1e-12; rtol 1e-11 differs from it by {ref_err[0]:.2e} (final "
@@ -320,7 +322,7 @@ def bench(a, ilc, text, ref_text, check_text, rtol, atol, gains, tmp):
     rows = {f"toolkit (CVODES BDF, rtol {rtol:g})": tk}
     chosen = next((n for n in settings if settings[n][0] == "rk4" and n in ladder and ladder[n]["error"] <= tk_err), None)
     if chosen:
-        rows[f"RK4, fixed step {settings[chosen][1]:g} ms (toolkit loop)"] = results[chosen]
+        rows[f"RK4, fixed step {settings[chosen][1]:.4g} ms (toolkit loop)"] = results[chosen]  # as in the ladder
     else:
         notes.append(f"RK4: no step down to {RK4_STEPS_MS[-1]:g} ms reached the toolkit's error {tk_err:.2e}; no RK4 row")
     draws = os.path.join(tmp, "ref", "draws.csv")  # the same draws at every tolerance
