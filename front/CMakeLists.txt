@@ -10,6 +10,8 @@ configure_file(src/version.cpp.in "${CMAKE_CURRENT_BINARY_DIR}/version.cpp" @ONL
 
 add_library(ilc_front
   src/scenario_file.cpp
+  src/scenario_emit.cpp
+  src/scenario_keys.cpp
   src/yaml_limits.cpp
   src/results.cpp
   src/plots.cpp

@@ -24,6 +24,7 @@ add_library(ilc_core
   src/plant/arm_ode.cpp
   src/sim/scenario.cpp
   src/sim/field_checks.cpp
+  src/sim/scenario_fields.cpp
   src/sim/draws.cpp
   src/sim/paper_scenario.cpp
   src/sim/runner.cpp

@@ -35,3 +35,6 @@ add_test(NAME architecture.layers COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURC
 # Every link of README.md and docs/ resolves, and every option of every command is in its guide.
 add_test(NAME docs.links_and_options COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/docs/check_docs.py
                  ${PROJECT_SOURCE_DIR} $<TARGET_FILE:ilc>)
+
+# The scenario key reference is what the field tables say (app/scenario_keys_main.cpp).
+add_test(NAME docs.scenario_keys COMMAND ilc_scenario_keys --check ${PROJECT_SOURCE_DIR}/docs/guide/scenario-keys.md)

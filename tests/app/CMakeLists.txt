@@ -1,4 +1,4 @@
-foreach(name scenario cli end_to_end outputs early_checks tune_trust input_strict urdf_input)
+foreach(name scenario field_tables cli end_to_end outputs early_checks tune_trust input_strict urdf_input)
   add_executable(test_app_${name} test_${name}.cpp)
   target_link_libraries(test_app_${name} PRIVATE ilc::core ilc::front Boost::unit_test_framework nlohmann_json::nlohmann_json)
   target_compile_definitions(test_app_${name} PRIVATE

@@ -147,7 +147,7 @@ BOOST_AUTO_TEST_CASE(other_rules) {
   expect_refused(paper_with("  layer_levels: 12", "  layer_levels: 2.5"),
                  "time.layer_levels = 2.5: must be a whole number in 0..30");
   expect_refused(paper_with("name: paper_2link", "name: ../escape"), "name = '../escape'");
-  expect_refused(paper_with("  rtol: 1.0e-7", "  rtol: 0"), "solver.rtol = 0: must be > 0");
+  expect_refused(paper_with("  rtol: 1.0e-7", "  rtol: 0"), "solver.rtol = 0: must be in (0, 1)");
   expect_refused(paper_with("  q:  {base:", "  q:  {base: [0.8, 0.82], spread: [-0.1, 0.1]}"),
                  "initial_state.q.spread[0] = -0.1: must be >= 0");
 }

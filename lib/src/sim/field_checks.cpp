@@ -22,20 +22,10 @@ void positive(const std::string& field, double v) {
   if (!(v > 0)) fail(field, v, "must be > 0");
 }
 
-void non_negative(const std::string& field, double v) {
-  finite(field, v);
-  if (!(v >= 0)) fail(field, v, "must be >= 0");
-}
-
 void length(const std::string& field, Eigen::Index got, int n, const std::string& what) {
   if (got != n)
     throw InputError("scenario: " + field + " has " + std::to_string(got) + " entries: must have " +
                      what + " (" + std::to_string(n) + ")");
-}
-
-void each_finite(const std::string& field, const Vec& v, int n) {
-  length(field, v.size(), n);
-  for (Eigen::Index i = 0; i < v.size(); ++i) finite(field + "[" + std::to_string(i) + "]", v[i]);
 }
 
 }  // namespace ilc::checks

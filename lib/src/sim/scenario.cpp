@@ -9,27 +9,15 @@
 #include "ilc/io/csv.hpp"
 #include "ilc/model/serial_chain.hpp"
 #include "ilc/sim/field_checks.hpp"
+#include "ilc/sim/scenario_fields.hpp"
 
 namespace ilc {
 namespace {
 
-using checks::each_finite;
+using checks::FieldValidator;
 using checks::fail;
-using checks::finite;
 using checks::length;
-using checks::non_negative;
 using checks::positive;
-
-void validate_limits(const Scenario& s) {
-  const int n = s.dof();
-  const ArmLimits& L = s.limits;
-  for (const auto& [field, v] : {std::pair{"limits.torque", &L.torque}, {"limits.torque_rate", &L.torque_rate},
-                                 {"limits.torque_rms", &L.torque_rms}}) {
-    if (v->size() == 0) continue;
-    length(field, v->size(), n);
-    for (Eigen::Index j = 0; j < n; ++j) positive(std::string(field) + "[" + std::to_string(j) + "]", (*v)[j]);
-  }
-}
 
 // The chain make_arm builds: the URDF's, with the scenario's gravity, armature and friction.
 ChainSpec arm_chain(const ArmSpec& spec) {
@@ -178,20 +166,9 @@ void validate_arm(const Scenario& s) {
                        "... is not valid UTF-8 (byte " + byte + " at offset " + std::to_string(at) +
                        "): the outputs hold only UTF-8; rename the folder, or run from another one");
     }
-    for (int i = 0; i < 3; ++i) finite("arm.gravity[" + std::to_string(i) + "]", s.arm.gravity[i]);
-    positive("arm.friction_smoothing", s.arm.friction_smoothing);
-    if (s.arm.armature.size() != 0) {
-      check_size("scenario: arm.armature", s.arm.armature.size(), s.arm.chain->dof());
-      for (Eigen::Index i = 0; i < s.arm.armature.size(); ++i)
-        non_negative("arm.armature[" + std::to_string(i) + "]", s.arm.armature[i]);
-    }
+    fields::describe_urdf_arm(FieldValidator("arm.", s.arm.chain->dof()), s.arm);
   } else if (s.arm.type == ArmType::kPlanar2Link) {
-    const auto& a = s.arm.planar_2link;
-    positive("arm.m1", a.m1);
-    positive("arm.m2", a.m2);
-    positive("arm.r1", a.r1);
-    positive("arm.r2", a.r2);
-    non_negative("arm.g", a.g);
+    fields::describe_planar_2link(FieldValidator("arm.", 2), s.arm);
   } else if (s.arm.type == ArmType::kCustom) {
     check_custom_model(s.arm.model.get());
   } else {
@@ -214,93 +191,56 @@ void validate_references(const Scenario& s, int n) {
     length(f, static_cast<Eigen::Index>(R.sets[k].size()), n);
     for (size_t j = 0; j < R.sets[k].size(); ++j) {
       const auto& r = R.sets[k][j];
-      const std::string g = f + "[" + std::to_string(j) + "]";
-      if (r.kind == JointReference::Kind::kSinusoid) {
-        finite(g + ".offset", r.offset);
-        finite(g + ".amplitude", r.amplitude);
-        finite(g + ".omega", r.omega);
-        finite(g + ".phase", r.phase);
-      } else {
-        if (r.coefficients.empty())
-          throw InputError("scenario: " + g + ".coefficients is empty: needs at least one");
-        for (size_t i = 0; i < r.coefficients.size(); ++i)
-          finite(g + ".coefficients[" + std::to_string(i) + "]", r.coefficients[i]);
-      }
+      const FieldValidator check(f + "[" + std::to_string(j) + "].", n);
+      if (r.kind == JointReference::Kind::kSinusoid) fields::describe_sinusoid(check, r);
+      else fields::describe_polynomial(check, r);
     }
   }
 }
 
-// initial_state: (45)'s bases and spreads, one per joint, the spreads >= 0.
-void validate_initial_state(const Scenario& s, int n) {
-  const auto& I = s.initial_state;
-  each_finite("initial_state.q.base", I.q_base, n);
-  each_finite("initial_state.q.spread", I.q_spread, n);
-  each_finite("initial_state.dq.base", I.dq_base, n);
-  each_finite("initial_state.dq.spread", I.dq_spread, n);
-  for (int j = 0; j < n; ++j) {
-    non_negative("initial_state.q.spread[" + std::to_string(j) + "]", I.q_spread[j]);
-    non_negative("initial_state.dq.spread[" + std::to_string(j) + "]", I.dq_spread[j]);
-  }
-}
-
-// disturbance: one per joint, its bound at least its amplitude.
+// disturbance: the table's rules, then each bound at least its amplitude.
 void validate_disturbance(const Scenario& s, int n) {
   const auto& D = s.disturbance;
-  length("disturbance.amplitude", static_cast<Eigen::Index>(D.joints.size()), n);
-  each_finite("disturbance.bound", D.bound, n);
+  const fields::DisturbanceColumns columns = fields::columns_of(D);
+  fields::describe_disturbance(FieldValidator("disturbance.", n), columns);
   for (int j = 0; j < n; ++j) {
     const std::string js = "[" + std::to_string(j) + "]";
-    finite("disturbance.amplitude" + js, D.joints[static_cast<size_t>(j)].amplitude);
-    finite("disturbance.omega" + js, D.joints[static_cast<size_t>(j)].omega);
-    finite("disturbance.phase" + js, D.joints[static_cast<size_t>(j)].phase);
     if (D.bound[j] < std::abs(D.joints[static_cast<size_t>(j)].amplitude))
       fail("disturbance.bound" + js, D.bound[j],
            "must be >= |disturbance.amplitude" + js + "|, the largest |d_j| the model produces");
   }
 }
 
-// time: T, t_h and a grid that divides T; returns the number of grid intervals.
+// time: the table's rules, t_h < T and a grid that divides T; returns the number of grid intervals.
 double validate_time(const TimeSpec& t) {
-  positive("time.T", t.T);
-  positive("time.t_h", t.t_h);
+  fields::describe_time(FieldValidator("time.", 0), t);
   if (!(t.t_h < t.T)) fail("time.t_h", t.t_h, "must be < time.T");
-  positive("time.grid_step", t.grid_step);
   if (t.grid_step > t.t_h) fail("time.grid_step", t.grid_step, "must be <= time.t_h");
   const double N = t.T / t.grid_step;
   if (std::abs(N - std::round(N)) > 1e-9 * N)
     fail("time.grid_step", t.grid_step, "must divide time.T into a whole number of intervals");
-  if (t.layer_levels < 0 || t.layer_levels > kMaxLayerLevels)
-    fail("time.layer_levels", t.layer_levels, "must be in 0.." + std::to_string(kMaxLayerLevels));
   if (N > kMaxGridIntervals)
     fail("time.grid_step", t.grid_step,
          "gives more than " + std::to_string(kMaxGridIntervals) + " grid intervals over time.T");
   return N;
 }
 
-// solver: tolerances, steps and (rk4) a step that divides the grid.
+// solver: the table's rules, the step floor below the grid and (rk4) a step that divides the grid.
 void validate_solver(const SolverOptions& o, const TimeSpec& t) {
+  fields::describe_solver(FieldValidator("solver.", 0), o);
   if (o.method == SolverOptions::Method::kRk4) {
     positive("solver.rk4_step", o.rk4_step);
     const double m = t.grid_step / o.rk4_step;
     if (std::abs(m - std::round(m)) > 1e-9 * m || std::round(m) < 1)
       fail("solver.rk4_step", o.rk4_step, "must divide time.grid_step into a whole number of steps");
   }
-  positive("solver.rtol", o.rtol);
-  if (!(o.rtol < 1)) fail("solver.rtol", o.rtol, "must be < 1");
-  positive("solver.atol", o.atol);
-  non_negative("solver.max_step", o.max_step);
-  non_negative("solver.min_step", o.min_step);
   if (!(o.min_step < t.grid_step)) fail("solver.min_step", o.min_step, "must be < time.grid_step");
   if (o.max_step > 0 && !(o.min_step <= o.max_step)) fail("solver.min_step", o.min_step, "must be <= solver.max_step");
-  if (o.max_steps < 1) fail("solver.max_steps", static_cast<double>(o.max_steps), "must be >= 1");
-  if (o.max_order < 1 || o.max_order > 5)
-    fail("solver.max_order", o.max_order, "must be in 1..5 (BDF)");
 }
 
-// run: iterations, stored iterations (and their memory), explicit draws and disturbance shapes.
+// run: the table's rules, stored iterations (and their memory), explicit draws and disturbance shapes.
 void validate_run(const Scenario& s, int n, double N) {
-  if (s.iterations < 1 || s.iterations > kMaxIterations)
-    fail("run.iterations", s.iterations, "must be in 1.." + std::to_string(kMaxIterations));
+  fields::describe_run(FieldValidator("run.", n), s);
   for (int k : s.store)
     if (k < 0 || k >= s.iterations)
       fail("run.store", k, "must name iterations in 0.." + std::to_string(s.iterations - 1));
@@ -353,13 +293,13 @@ void validate(const Scenario& s) {
   validate_arm(s);
   const int n = s.dof();
   validate_references(s, n);
-  validate_initial_state(s, n);
+  fields::describe_initial_state(FieldValidator("initial_state.", n), s.initial_state);
   validate_disturbance(s, n);
-  for (const GainField& f : kGainFields) positive("controller." + std::string(f.key), s.controller.gains.*f.member);
+  fields::describe_controller(FieldValidator("controller.", n), s.controller);
   const double N = validate_time(s.time);
   validate_solver(s.solver, s.time);
   validate_run(s, n, N);
-  validate_limits(s);
+  fields::describe_limits(FieldValidator("limits.", n), s.limits);
   if (s.name.empty() || s.name.find_first_not_of(
                             "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") !=
                             std::string::npos ||

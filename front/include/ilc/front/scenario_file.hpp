@@ -31,6 +31,10 @@ ScenarioFile load_scenario_file(const std::string& path);
 // double in 17 digits); `comment` lines go first, as YAML comments.
 std::string scenario_to_yaml(const ScenarioFile& f, const std::string& comment = "");
 
+// The key reference, markdown: every key of every section from the field tables the reader and
+// the writer use (docs/guide/scenario-keys.md is this text).
+std::string scenario_key_reference();
+
 // The paper's Section V, the text of examples/paper_2link/scenario.yaml compiled in, and the file
 // it reads to (its scenario equals the core's paper_scenario(), ilc/sim/paper_scenario.hpp).
 const std::string& paper_scenario_yaml();

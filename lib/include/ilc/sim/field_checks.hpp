@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "ilc/core/fields.hpp"
 #include "ilc/core/types.hpp"
 
 namespace ilc::checks {
@@ -12,9 +13,67 @@ namespace ilc::checks {
 [[noreturn]] void fail(const std::string& field, double value, const std::string& rule);
 void finite(const std::string& field, double v);
 void positive(const std::string& field, double v);      // finite and > 0
-void non_negative(const std::string& field, double v);  // finite and >= 0
 // `got` entries where n are due; `what` says what the count is, e.g. "one per joint".
 void length(const std::string& field, Eigen::Index got, int n, const std::string& what = "one per joint");
-void each_finite(const std::string& field, const Vec& v, int n);  // n entries, each finite
+
+// Applies the rules of a field table (ilc/core/fields.hpp) to a section: each number's rule,
+// each list's length and entries, each whole number's range, each choice among its words. The
+// rules between fields are the section's validate()'s own, after this.
+class FieldValidator {
+ public:
+  // `prefix` names the section in messages ("time."); `joints` is the arm's number of joints.
+  FieldValidator(std::string prefix, int joints) : prefix_(std::move(prefix)), joints_(joints) {}
+
+  template <class D>
+  void number(const char* key, const D& x, fields::Need, fields::Rule rule, const char*) const {
+    check(prefix_ + key, x, rule);
+  }
+  template <class I>
+  void integer(const char* key, const I& x, long lo, long hi, fields::Need, const char*) const {
+    const auto v = static_cast<long double>(x);  // I may be unsigned
+    if (v < lo || v > hi)
+      fail(prefix_ + key, static_cast<double>(x), "must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+  }
+  template <class E, std::size_t N>
+  void choice(const char* key, const E& x, const fields::Choice<E> (&names)[N], fields::Need, const char*) const {
+    if (!fields::name_of(names, x)) throw InputError("scenario: " + prefix_ + key + ": not one of its words");
+  }
+  template <class L, class E, std::size_t N>
+  void choice_list(const char* key, const L& x, const fields::Choice<E> (&)[N], fields::Size size, fields::Need,
+                   const char*) const {
+    count(prefix_ + key, static_cast<Eigen::Index>(x.size()), size);
+  }
+  void text(const char*, const std::string&, fields::Need, const char*) const {}
+  template <class L>
+  void vector(const char* key, const L& x, fields::Size size, fields::Rule rule, fields::Need need,
+              const char*) const {
+    const std::string field = prefix_ + key;
+    const auto n = static_cast<Eigen::Index>(x.size());
+    if (n == 0 && need != fields::Need::kRequired) return;  // absent
+    count(field, n, size);
+    for (Eigen::Index i = 0; i < n; ++i)
+      check(field + "[" + std::to_string(i) + "]", x[static_cast<decltype(x.size())>(i)], rule);
+  }
+  template <class F>
+  void section(const char* key, fields::Need, const char*, F&& describe) const {
+    FieldValidator inner(prefix_ + key + ".", joints_);
+    describe(inner);
+  }
+  void structured(const char*, fields::Need, const char*, const char*) const {}
+
+ private:
+  static void check(const std::string& field, double v, fields::Rule rule) {
+    finite(field, v);
+    if (!fields::obeys(rule, v)) fail(field, v, std::string("must be ") + fields::rule_text(rule));
+  }
+  void count(const std::string& field, Eigen::Index n, fields::Size size) const {
+    if (size == fields::Size::kPerJoint) length(field, n, joints_);
+    if (size == fields::Size::kThree) length(field, n, 3, "3 entries (x, y, z)");
+    if (size == fields::Size::kAny && n == 0)
+      throw InputError("scenario: " + field + " is empty: needs at least one entry");
+  }
+  std::string prefix_;
+  int joints_;
+};
 
 }  // namespace ilc::checks
