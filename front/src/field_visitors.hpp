@@ -1,5 +1,6 @@
-// The scenario file's reader and writer as visitors of the field tables (ilc/core/fields.hpp):
-// what a key is, is said once in its table; how YAML holds it, once here.
+// The scenario file's reader as a visitor of the field tables (ilc/core/fields.hpp):
+// what a key is, is said once in its table; how YAML holds it, once here (the
+// writer: yaml_text.hpp).
 #pragma once
 
 #include <yaml-cpp/yaml.h>
@@ -119,62 +120,6 @@ class Reader {
   bool present(const char* key, Need need) const { return need == Need::kRequired || f_.has(key); }
   Field f_;
   ReadHook hook_;
-};
-
-// A structured key's own writer: (key, the section's node).
-using WriteHook = std::function<void(const std::string&, YAML::Node&)>;
-
-// Writes a section as a mapping, every key of the table (absent lists are left out; an empty list
-// whose absence would mean a default is written `off`).
-class Writer {
- public:
-  Writer(YAML::Node node, WriteHook hook) : node_(std::move(node)), hook_(std::move(hook)) {}
-
-  template <class D>
-  void number(const char* key, const D& x, Need, Rule, const char*) { node_[key] = x; }
-  template <class I>
-  void integer(const char* key, const I& x, long, long, Need, const char*) { node_[key] = x; }
-  template <class E, std::size_t N>
-  void choice(const char* key, const E& x, const Choice<E> (&names)[N], Need, const char*) {
-    node_[key] = fields::name_of(names, x);
-  }
-  template <class L, class E, std::size_t N>
-  void choice_list(const char* key, const L& x, const Choice<E> (&names)[N], Size, Need, const char*) {
-    YAML::Node list(YAML::NodeType::Sequence);
-    list.SetStyle(YAML::EmitterStyle::Flow);
-    for (size_t i = 0; i < x.size(); ++i) list.push_back(fields::name_of(names, static_cast<E>(x[i])));
-    node_[key] = list;
-  }
-  void text(const char* key, const std::string& x, Need, const char*) { node_[key] = x; }
-  template <class L>
-  void vector(const char* key, const L& x, Size, Rule, Need need, const char*) {
-    if (x.size() > 0) node_[key] = flow(fields::to_vec(x));
-    else if (need == Need::kOptionalOff) node_[key] = "off";
-  }
-  template <class F>
-  void section(const char* key, Need, const char*, F&& describe) {
-    write(node_[key], describe, hook_);
-  }
-  void structured(const char* key, Need, const char*, const char*) {
-    if (hook_) hook_(key, node_);
-  }
-
-  template <class F>
-  static void write(YAML::Node node, F&& describe, const WriteHook& hook = {}) {
-    Writer w(std::move(node), hook);
-    describe(w);
-  }
-  // A list as a one-line sequence.
-  static YAML::Node flow(const Vec& v) {
-    YAML::Node n(YAML::NodeType::Sequence);
-    for (Eigen::Index i = 0; i < v.size(); ++i) n.push_back(v[i]);
-    n.SetStyle(YAML::EmitterStyle::Flow);
-    return n;
-  }
-
- private:
-  YAML::Node node_;
-  WriteHook hook_;
 };
 
 }  // namespace ilc::yaml_field

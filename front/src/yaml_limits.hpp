@@ -11,7 +11,7 @@
 namespace ilc {
 
 // The largest scenario file read (load_scenario_file, parse_scenario). The largest legitimate
-// scenario is one at kMaxYamlNodes: 6,000,000 numbers as scenario_to_yaml writes them (17
+// scenario is one at kMaxYamlNodes: 6,000,000 numbers as scenario_to_yaml writes them (at most 17
 // significant digits, ", " between them: at most 25 bytes a number, about 21 on average) are
 // under 150 MB; 256 MiB leaves room for comments and indentation.
 constexpr std::uint64_t kMaxScenarioBytes = 256ull << 20;

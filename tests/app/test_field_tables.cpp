@@ -6,6 +6,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <functional>
 #include <limits>
 #include <string>
@@ -39,7 +40,7 @@ double breaking(Rule r) {
 // given); `broken` names the row's field as the messages do. Rows without a rule count too, so
 // that `rows` is the table's length.
 struct RowBreaker {
-  int target;
+  int target = 0;
   int rows = 0;
   std::string prefix, broken;
 
@@ -81,7 +82,8 @@ int break_each_row(const ScenarioFile& valid, const std::string& section, const 
   int broken = 0;
   for (int target = 0;; ++target) {
     ScenarioFile f = valid;
-    RowBreaker b{target};
+    RowBreaker b;
+    b.target = target;
     b.prefix = section + ".";
     describe(b, f);
     if (target >= b.rows) break;
@@ -157,4 +159,22 @@ BOOST_AUTO_TEST_CASE(every_section_reads_back_as_written) {
     for (const char* key : {"method: bdf", "rtol:", "layer_levels:", "design_evals:", "theta_in_control:"})
       BOOST_TEST(once.find(key) != std::string::npos, key);
   }
+}
+
+// Texts that YAML would read otherwise unquoted (': ', ' #', quotes, a leading '-' or '&', 'on')
+// are written so that they read back unchanged.
+BOOST_AUTO_TEST_CASE(texts_that_need_quotes_read_back_unchanged) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "ilc field: #1 'q' \"x\" & -y";
+  fs::create_directories(dir);
+  const fs::path urdf = dir / "- on: arm #.urdf";
+  fs::copy_file(std::string(ILC_SOURCE_DIR) + "/examples/urdf/arm_3dof.urdf", urdf, fs::copy_options::overwrite_existing);
+  ScenarioFile f = example("arm_3dof");
+  f.scenario.arm.urdf_file = urdf.string();
+  f.tuning = paper_scenario_file().tuning;
+  f.tuning.algorithm = "on";  // a YAML 1.1 boolean word: must stay the text
+  const ScenarioFile back = parse_scenario_file(scenario_to_yaml(f), "written");
+  BOOST_TEST(back.scenario.arm.urdf_file == urdf.string());
+  BOOST_TEST(back.tuning.algorithm == "on");
+  fs::remove_all(dir);
 }

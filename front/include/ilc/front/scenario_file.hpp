@@ -28,8 +28,10 @@ Scenario parse_scenario(const std::string& yaml_text, const std::string& source)
 ScenarioFile load_scenario_file(const std::string& path);
 
 // Writes a scenario file as YAML that parse_scenario_file() reads back to the same content (every
-// double in 17 digits); `comment` lines go first, as YAML comments.
+// double in its shortest exact text); `comment` lines go first, as YAML comments.
 std::string scenario_to_yaml(const ScenarioFile& f, const std::string& comment = "");
+// The same with each key's meaning (from its field table) as a comment above it: a file to edit.
+std::string scenario_to_commented_yaml(const ScenarioFile& f, const std::string& comment = "");
 
 // The key reference, markdown: every key of every section from the field tables the reader and
 // the writer use (docs/guide/scenario-keys.md is this text).
