@@ -1,6 +1,6 @@
 # The `ilc` program: the only place that knows every part. Each subcommand parses its options
 # (main.cpp, the one file that includes CLI11) and calls one entry function.
-add_executable(ilc main.cpp simulate.cpp verify.cpp tune.cpp identify.cpp model.cpp)
+add_executable(ilc main.cpp simulate.cpp verify.cpp tune.cpp identify.cpp model.cpp init.cpp)
 target_link_libraries(ilc PRIVATE ilc::core ilc::front ilc::verify ilc::tuner ilc::identify CLI11::CLI11 nlohmann_json::nlohmann_json)
 install(TARGETS ilc RUNTIME DESTINATION bin)
 

@@ -9,6 +9,7 @@
 #include "ilc/io/csv.hpp"
 
 #include "identify.hpp"
+#include "init.hpp"
 #include "model.hpp"
 #include "simulate.hpp"
 #include "tune.hpp"
@@ -251,6 +252,23 @@ CLI::App* add_model(CLI::App& app, ModelOptions& o) {
   return md;
 }
 
+CLI::App* add_init(CLI::App& app, InitOptions& o) {
+  CLI::App* in = app.add_subcommand(
+      "init",
+      "Write a commented starting scenario for a URDF arm (the chain --base -> --tip), every value\n"
+      "chosen from the arm: references inside its joint limits, a disturbance scaled to its gravity\n"
+      "loads, the paper's gains, a tuning section whose budget fits the five gains. The scenario goes\n"
+      "to stdout (or --out, never over an existing file); its first two iterations are then run as a\n"
+      "check, with their cost and peak torques on stderr. Exit codes: 0 done, 1 the check run failed\n"
+      "(the scenario is still written), 2 bad input.");
+  in->add_option("urdf", o.urdf, "The arm's URDF file")->required()->check(CLI::ExistingFile);
+  in->add_option("--base", o.base, "The link the chain starts from (fixed to the world)")->required();
+  in->add_option("--tip", o.tip, "The link the chain ends at")->required();
+  in->add_option("--name", o.name, "The scenario's name, which names its output folders (default: the URDF file's name)");
+  in->add_option("--out", o.out, "Write the scenario to this file (default: stdout); refused when it exists");
+  return in;
+}
+
 // The parsed subcommands and their options.
 struct Commands {
   SimulateOptions sim;
@@ -258,7 +276,8 @@ struct Commands {
   TuneOptions tun;
   IdentifyCliOptions idf;
   ModelOptions mdl;
-  CLI::App *s = nullptr, *v = nullptr, *t = nullptr, *d = nullptr, *md = nullptr;
+  InitOptions ini;
+  CLI::App *s = nullptr, *v = nullptr, *t = nullptr, *d = nullptr, *md = nullptr, *in = nullptr;
 };
 
 // An option that would do nothing is refused with the reason, not silently ignored: the message,
@@ -321,6 +340,7 @@ int main(int argc, char** argv) {
   c.t = add_tune(app, c.tun);
   c.d = add_identify(app, c.idf);
   c.md = add_model(app, c.mdl);
+  c.in = add_init(app, c.ini);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -337,5 +357,6 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (c.md->parsed()) return ilc::app::model(c.mdl);  // instant: SIGINT keeps its default
+  if (c.in->parsed()) return ilc::app::init(c.ini);    // seconds: SIGINT keeps its default
   return run_long_command(c);
 }

@@ -12,6 +12,7 @@ add_library(ilc_front
   src/scenario_file.cpp
   src/scenario_emit.cpp
   src/scenario_keys.cpp
+  src/starting_scenario.cpp
   src/yaml_limits.cpp
   src/results.cpp
   src/plots.cpp

@@ -94,6 +94,7 @@ std::string write_file(const ScenarioFile& file, const std::string& comment, boo
   std::string text;
   std::istringstream lines(comment);
   for (std::string line; std::getline(lines, line);) text += "#" + (line.empty() ? "" : " " + line) + "\n";
+  if (key_comments && !text.empty()) text += "\n";  // the header apart from the first key's meaning
   BlockWriter::write(text, 0, key_comments, [&](auto& v) { describe_scenario_file(v, file); },
                      [&](const std::string& key, BlockWriter& w) { write_section(key, w, file); });
   return text;

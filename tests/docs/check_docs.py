@@ -17,7 +17,7 @@ LINK = re.compile(r"\[[^\]]*\]\(([^)\s]+)\)")
 HEADING = re.compile(r"^#{1,6}\s+(.*?)\s*#*\s*$", re.M)
 FENCE = re.compile(r"^```.*?^```", re.M | re.S)
 GUIDE = {"simulate": "simulate.md", "verify": "verify.md", "tune": "tune.md", "identify": "identify.md",
-         "model": "urdf.md"}
+         "model": "urdf.md", "init": "new-arm.md"}
 
 
 def anchor(heading):

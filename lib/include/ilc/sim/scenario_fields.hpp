@@ -38,7 +38,7 @@ template <class V, class A>
 void describe_urdf_arm(V&& v, A& a) {
   v.choice("type", a.type, kArmTypes, Need::kRequired, "urdf: the chain's inertias and joints from the file");
   v.text("file", a.urdf_file, Need::kRequired,
-         "the URDF file, absolute or relative to the scenario file's folder (written back absolute)");
+         "the URDF file, absolute or relative to the scenario file's folder");
   v.text("base_link", a.base_link, Need::kRequired, "the link the chain starts from (fixed to the world)");
   v.text("tip_link", a.tip_link, Need::kRequired, "the link the chain ends at; every movable joint between is a joint");
   v.vector("gravity", a.gravity, Size::kThree, Rule::kFinite, Need::kOptional, "m/s^2, in the base frame (x, y, z)");
@@ -85,8 +85,8 @@ void describe_references(V&& v, R& r) {
   v.choice("schedule", r.kind, kSchedules, Need::kRequired,
            "which set iteration k tracks: the one set; set 0 at even k and set 1 at odd k; set k mod the count");
   v.structured("sets", Need::kRequired, "list of sets, each a list of one joint reference per joint",
-               "the desired trajectories q_d; each joint's reference is a mapping with a type "
-               "(the tables references.sets[k][j] below); same needs 1 set, alternating 2, cycle any");
+               "the desired trajectories q_d; each joint's reference is a mapping with a type, sinusoid or "
+               "polynomial; same needs 1 set, alternating 2, cycle any");
 }
 
 template <class V, class I>

@@ -1,0 +1,125 @@
+#include "init.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <thread>
+
+#include "ilc/front/starting_scenario.hpp"
+#include "ilc/io/atomic_file.hpp"
+#include "ilc/io/csv.hpp"
+#include "ilc/sim/runner.hpp"
+#include "steps.hpp"
+
+namespace ilc::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A scenario name from a file name: the characters a name may hold, others as '_'.
+std::string name_from(const std::string& urdf) {
+  std::string n = fs::path(urdf).stem().string();
+  for (char& c : n)
+    if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+  if (n.empty() || n[0] == '.') n = "arm" + n;
+  return n;
+}
+
+std::string numbers(const Vec& v, const char* unit) {
+  std::string s = "[";
+  for (Eigen::Index i = 0; i < v.size(); ++i) {
+    if (i) s += ", ";
+    append_number(s, std::round(v[i] * 100) / 100);
+  }
+  return s + "] " + unit;
+}
+
+std::string header(const InitOptions& o, const ScenarioFile& f) {
+  const Scenario& s = f.scenario;
+  std::string joints;
+  for (const JointSpec& j : s.arm.chain->joints) joints += (joints.empty() ? "" : ", ") + j.name;
+  return "A starting scenario for " + fs::path(o.urdf).filename().string() + ", written by `ilc init`: the chain\n" +
+         o.base + " -> " + o.tip + ", " + std::to_string(s.dof()) + " joints (" + joints + ").\n"
+         "Each value was chosen from the arm (the choices: docs/guide/new-arm.md); each key's meaning is\n"
+         "above it, and docs/guide/scenario-keys.md lists every key. Edit the references to your task,\n"
+         "the disturbance to what your arm meets, and limits to your actuators, then:\n"
+         "  ilc simulate THIS.yaml        the paper's gains on this arm\n"
+         "  ilc tune THIS.yaml            gains for it (the tuning section below)\n"
+         "  ilc verify TUNED.yaml         Theorem 1's claims at the tuned gains";
+}
+
+// The check: the first two iterations of the error-tracking scheme, and what they cost.
+int check_run(const ScenarioFile& f) {
+  Scenario s = f.scenario;
+  s.iterations = 2;
+  s.store = {0, 1};
+  RunOptions options;
+  options.quadratures = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  RunResult r;
+  try {
+    r = run_scheme(s, Scheme::kErrorTracking, scenario_draws(s), options);
+  } catch (const SolverError& e) {
+    std::cerr << "ilc init: the scenario is written, but its first iterations failed: " << e.what()
+              << "\n  (docs/guide/new-arm.md, \"When the first run fails\")\n";
+    return 1;
+  }
+  const double per_iteration = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 2;
+  const double run = per_iteration * f.scenario.iterations;
+  const int cores = std::max(1u, std::thread::hardware_concurrency());
+  const tuner::TuningSpec& T = f.tuning;
+  const int rounds = (T.draws + cores - 1) / cores;  // a candidate's draws run side by side
+  const double tune = run * ((T.max_evals + 1) * rounds + (T.holdout_draws + cores - 1) / cores + rounds);
+  for (const std::string& w : broken_assumptions(f.scenario)) std::cerr << "ilc init: warning: " << w << "\n";
+  Vec peak = r.records[0].peak_abs_tau.cwiseMax(r.records[1].peak_abs_tau);
+  char line[256];
+  std::snprintf(line, sizeof line, "ilc init: checked: 2 iterations ran, %.2f s each here; a %d-iteration run about %.0f s, "
+                "the tuning budget about %.0f min on %d cores\n", per_iteration, f.scenario.iterations, run, tune / 60, cores);
+  std::cerr << line << "  peak |tau| of iterations 0-1: " << numbers(peak, "N m");
+  if (s.limits.torque.size() > 0) {
+    std::cerr << "; limits.torque (the URDF's efforts unless given): " << numbers(s.limits.torque, "N m");
+    if ((peak.array() > s.limits.torque.array()).any())
+      std::cerr << "\n  the paper's gains already exceed a torque limit on this arm: ilc tune searches gains that keep to it";
+  } else {
+    std::cerr << "; no torque limits (the URDF gives no effort for every joint): add limits.torque for ilc tune";
+  }
+  std::cerr << "\n";
+  return 0;
+}
+
+}  // namespace
+
+int init(const InitOptions& o) {
+  const Ending end{"init", 3};
+  ScenarioFile f;
+  std::string text;
+  if (auto code = attempt(end, [&] {
+        if (!o.out.empty() && fs::exists(fs::symlink_status(o.out)))
+          throw InputError("--out " + o.out + ": exists; ilc init never writes over a file (remove it, or name another)");
+        const std::string name = o.name.empty() ? name_from(o.urdf) : o.name;
+        const std::string urdf = fs::absolute(o.urdf).lexically_normal().string();
+        // Read back from its own text, which is what the user gets: limits then default to the URDF's.
+        f = parse_scenario_file(scenario_to_yaml(starting_scenario(urdf, o.base, o.tip, name)), "ilc init");
+        ScenarioFile written = f;
+        if (!o.out.empty())  // relative to the scenario's folder, as the reader resolves it
+          written.scenario.arm.urdf_file =
+              fs::relative(urdf, fs::absolute(o.out).parent_path().lexically_normal()).string();
+        written.scenario.limits = {};  // absent: the URDF's efforts, as the header says
+        text = scenario_to_commented_yaml(written, header(o, f));
+      }))
+    return *code;
+  if (o.out.empty()) {
+    std::cout << text << std::flush;
+  } else if (auto code = attempt(end, [&] {
+               fs::create_directories(fs::absolute(o.out).parent_path());
+               write_file_atomic(o.out, text);
+             })) {
+    return *code;
+  }
+  std::optional<int> checked;
+  if (auto code = attempt(end, [&] { checked = check_run(f); })) return *code;
+  return *checked;
+}
+
+}  // namespace ilc::app
