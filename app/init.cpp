@@ -75,7 +75,7 @@ int check_run(const ScenarioFile& f) {
   Vec peak = r.records[0].peak_abs_tau.cwiseMax(r.records[1].peak_abs_tau);
   char line[256];
   std::snprintf(line, sizeof line, "ilc init: checked: 2 iterations ran, %.2f s each here; a %d-iteration run about %.0f s, "
-                "the tuning budget about %.0f min on %d cores\n", per_iteration, f.scenario.iterations, run, tune / 60, cores);
+                "the tuning budget at least %.0f min on %d cores (stiffer gains the search tries run slower)\n", per_iteration, f.scenario.iterations, run, tune / 60, cores);
   std::cerr << line << "  peak |tau| of iterations 0-1: " << numbers(peak, "N m");
   if (s.limits.torque.size() > 0) {
     std::cerr << "; limits.torque (the URDF's efforts unless given): " << numbers(s.limits.torque, "N m");
