@@ -1,5 +1,6 @@
 // The key reference (docs/guide/scenario-keys.md), written by visiting the same field tables the
 // reader and the writer visit, so that the page cannot drift from the format.
+#include <cctype>
 #include <string>
 #include <vector>
 
@@ -18,10 +19,13 @@ using fields::Need;
 using fields::Rule;
 using fields::Size;
 
-// A table cell: '|' would end the cell, '<' start an HTML tag.
+// A table cell: '|' would end the cell, and '<' before a letter start an HTML tag (<dynamics>).
 std::string cell(const std::string& s) {
   std::string out;
-  for (char c : s) out += c == '|' ? "\\|" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : std::string(1, c);
+  for (size_t i = 0; i < s.size(); ++i) {
+    const bool tag = s[i] == '<' && i + 1 < s.size() && (std::isalpha(static_cast<unsigned char>(s[i + 1])) || s[i + 1] == '/');
+    out += s[i] == '|' ? "\\|" : tag ? "&lt;" : std::string(1, s[i]);
+  }
   return out;
 }
 

@@ -32,8 +32,8 @@ inline constexpr Choice<DrawAggregate> kAggregates[] = {
 template <class V, class T>
 void describe_tuning(V&& v, T& t) {
   v.structured("parameters", Need::kRequired, "mapping of gain to {lower, upper, scale}",
-               "the gains searched (any of mu, gamma1, gamma2, alpha, phi; the table tuning.parameters.<gain> "
-               "below); the others keep their controller values");
+               "the gains searched (any of mu, gamma1, gamma2, alpha, phi), each with its bounds "
+               "(tuning.parameters.GAIN); the others keep their controller values");
   v.choice("objective", t.objective, kObjectives, Need::kOptional,
            "tracking: the final iteration's error; bound-ratio: the worst ratio of max|q~|, max|dq~| on "
            "[t_h, T] to Theorem 1's bounds phi/alpha, 2 phi (always the worst draw)");
