@@ -25,6 +25,7 @@ add_subdirectory(tuner)
 add_subdirectory(identify)
 add_subdirectory(front)  # writes the outputs of the compute libraries above
 add_subdirectory(app)
+include(ilcDocs)  # the `docs` target: the API reference (Doxygen)
 add_subdirectory(bench)
 if(BUILD_TESTING)
   add_subdirectory(tests)

@@ -11,7 +11,7 @@ packages=(g++ make cmake ninja-build libeigen3-dev libsundials-dev libyaml-cpp-d
           nlohmann-json3-dev zlib1g-dev libboost-test-dev libnlopt-cxx-dev libceres-dev gnuplot-nox liburdfdom-dev
           libtinyxml2-dev liborocos-kdl-dev libkdl-parser-dev)  # KDL: the independent check of the URDF arms (tests/unit)
 # The tests also check the SciPy peer of bench/peers (its right-hand side against the reference data).
-if [ "$job" = test ]; then packages+=(python3-numpy python3-scipy python3-yaml); fi
+if [ "$job" = test ]; then packages+=(python3-numpy python3-scipy python3-yaml doxygen); fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
