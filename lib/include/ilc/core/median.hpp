@@ -1,4 +1,5 @@
-// The median of a sample, shared by identify's timings, draws and time steps.
+/// \file
+/// \brief The median of a sample, shared by identify's timings, draws and time steps.
 #pragma once
 
 #include <algorithm>
@@ -7,7 +8,9 @@
 
 namespace ilc {
 
-// The median of a non-empty sample without NaN (an even count averages the middle two).
+/// \brief The median of a non-empty sample without NaN (an even count averages the middle two).
+/// \param v the sample (taken by value: it is sorted)
+/// \return its median
 inline double median(std::vector<double> v) {
   std::sort(v.begin(), v.end());
   const std::size_t h = v.size() / 2;

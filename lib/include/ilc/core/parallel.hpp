@@ -1,6 +1,8 @@
-// Independent tasks 0..n-1 on a few threads, results in the caller's slots, so nothing depends on
-// the thread count or which thread finishes first. The runner, the verifier's draws and the
-// tuner's draws share it.
+/// \file
+/// \brief Independent tasks 0..n-1 on a few threads, results in the caller's slots.
+///
+/// So nothing depends on the thread count or which thread finishes first. The runner, the
+/// verifier's draws and the tuner's draws share it.
 #pragma once
 
 #include <algorithm>
@@ -14,10 +16,14 @@
 
 namespace ilc {
 
-// Runs task(i) for every i in [0, n) on min(n, threads) threads (threads 0: one per core; the
-// calling thread is one of them). After all have finished: a stop asked for (SIGINT/SIGTERM) is
-// thrown first, then the exception of the lowest i that threw, so the error reported does not
-// depend on timing either.
+/// \brief Runs task(i) for every i in [0, n) on min(n, threads) threads.
+///
+/// After all have finished: a stop asked for (SIGINT/SIGTERM) is thrown first, then the exception
+/// of the lowest i that threw, so the error reported does not depend on timing either.
+/// \tparam Task callable as task(std::size_t i)
+/// \param n the number of tasks
+/// \param threads at most this many threads (0: one per core; the calling thread is one of them)
+/// \param task the task, called once for every i
 template <class Task>
 void parallel_for(std::size_t n, int threads, const Task& task) {
   std::vector<std::exception_ptr> errors(n);

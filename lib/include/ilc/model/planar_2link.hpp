@@ -1,28 +1,33 @@
-// The paper's 2-link planar arm (43)-(44), (48): point masses m1, m2 at the ends of links of
-// lengths r1, r2, gravity g, in the physically correct form (docs/paper-in-code.md,
-// 'The 2-link arm (44)').
+/// \file
+/// \brief The paper's 2-link planar arm (43)-(44), (48).
+///
+/// Point masses m1, m2 at the ends of links of lengths r1, r2, gravity g, in the physically
+/// correct form (docs/paper-in-code.md, 'The 2-link arm (44)').
 #pragma once
 
 #include "ilc/model/manipulator.hpp"
 
 namespace ilc {
 
+/// \brief The 2-link arm's physical parameters (the paper's values by default).
 struct Planar2LinkParams {
-  double m1 = 0.5;  // kg
-  double m2 = 0.5;  // kg
-  double r1 = 1.0;  // m
-  double r2 = 0.8;  // m
-  double g = 9.8;   // m/s^2
+  double m1 = 0.5;  ///< the first point mass, kg
+  double m2 = 0.5;  ///< the second point mass, kg
+  double r1 = 1.0;  ///< the first link's length, m
+  double r2 = 0.8;  ///< the second link's length, m
+  double g = 9.8;   ///< gravity, m/s^2
 };
 
+/// \brief The paper's planar 2-link arm (43)-(44) with the regressor (48).
 class Planar2Link final : public Manipulator {
  public:
+  /// \brief The arm with these parameters. \param p masses, lengths and gravity
   explicit Planar2Link(const Planar2LinkParams& p);
 
   std::string name() const override { return "planar_2link"; }
   int dof() const override { return 2; }
   int num_params() const override { return 3; }
-  // theta = [(m1+m2) r1^2, m2 r2^2, m2 r1 r2]  (48)
+  /// \brief The true parameters. \return theta = [(m1+m2) r1^2, m2 r2^2, m2 r1 r2]  (48)
   Vec theta() const override;
 
   void mass(const Vec& q, Mat& M) const override;
@@ -34,10 +39,13 @@ class Planar2Link final : public Manipulator {
   void dynamics(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv, Mat& M, Vec& cdq,
                 Vec& G, Mat& W) const override;
   std::vector<std::string> parameter_names() const override;
-  // By forward automatic differentiation (Eigen's AutoDiffScalar) of the regressor (48).
+  /// \copydoc Manipulator::regressor_partials
+  ///
+  /// By forward automatic differentiation (Eigen's AutoDiffScalar) of the regressor (48).
   void regressor_partials(const Vec& q, const Vec& dq, const Vec& v, const Vec& dv,
                           const Vec& theta, Mat& Yq, Mat& Ydq, Mat& Yv, Mat& Ydv) const override;
 
+  /// \brief The physical parameters. \return those the arm was built with
   const Planar2LinkParams& params() const { return p_; }
 
  private:

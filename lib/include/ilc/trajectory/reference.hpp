@@ -1,5 +1,6 @@
-// Reference trajectories q_d, q_d', q_d'' per joint, and the iteration schedule that picks
-// the reference set of iteration k (the paper's (46)-(47) alternate with the parity of k).
+/// \file
+/// \brief Reference trajectories q_d, q_d', q_d'' per joint, and the iteration schedule that picks
+/// the reference set of iteration k (the paper's (46)-(47) alternate with the parity of k).
 #pragma once
 
 #include <string>
@@ -9,34 +10,59 @@
 
 namespace ilc {
 
-// One joint's reference. Two forms, enough for the paper and the usual test trajectories:
-//   sinusoid:   offset + amplitude * f(omega t + phase), f = cos or sin
-//   polynomial: sum_i c_i t^i
+/// \brief One joint's reference.
+///
+/// Two forms, enough for the paper and the usual test trajectories:
+///
+///     sinusoid:   offset + amplitude * f(omega t + phase), f = cos or sin
+///     polynomial: sum_i c_i t^i
 struct JointReference {
-  enum class Kind { kSinusoid, kPolynomial };
-  Kind kind = Kind::kPolynomial;
-  double offset = 0.0, amplitude = 0.0, omega = 0.0, phase = 0.0;
-  bool use_sin = false;
-  std::vector<double> coefficients;  // c_0, c_1, ... for a polynomial
+  /// \brief The form.
+  enum class Kind {
+    kSinusoid,   ///< offset + amplitude * f(omega t + phase)
+    kPolynomial  ///< sum_i c_i t^i
+  };
+  Kind kind = Kind::kPolynomial;  ///< the form
+  ///@{
+  double offset = 0.0, amplitude = 0.0, omega = 0.0, phase = 0.0;  ///< a sinusoid's; omega in rad/s, phase in rad
+  ///@}
+  bool use_sin = false;  ///< a sinusoid's f = sin; false: cos
+  std::vector<double> coefficients;  ///< c_0, c_1, ... for a polynomial
 
-  // Writes q_d(t), q_d'(t), q_d''(t).
+  /// \brief Writes q_d(t), q_d'(t), q_d''(t).
+  /// \param t time, s
+  /// \param[out] q q_d(t)
+  /// \param[out] dq q_d'(t)
+  /// \param[out] ddq q_d''(t)
   void eval(double t, double& q, double& dq, double& ddq) const;
 };
 
-using ReferenceSet = std::vector<JointReference>;  // one entry per joint
+using ReferenceSet = std::vector<JointReference>;  ///< one entry per joint
 
+/// \brief Which reference set iteration k tracks.
 struct ReferenceSchedule {
-  enum class Kind { kSame, kAlternating, kCycle };
-  Kind kind = Kind::kSame;
-  std::vector<ReferenceSet> sets;  // same: 1 set; alternating: 2 (even k, odd k); cycle: any
+  /// \brief How the sets follow each other.
+  enum class Kind {
+    kSame,         ///< one set for every k
+    kAlternating,  ///< two sets: even k, odd k
+    kCycle         ///< any number of sets, k mod the number of sets
+  };
+  Kind kind = Kind::kSame;  ///< how the sets follow each other
+  std::vector<ReferenceSet> sets;  ///< same: 1 set; alternating: 2 (even k, odd k); cycle: any
 
+  /// \brief The set of iteration k. \param k the iteration \return sets[k mod sets.size()]
   const ReferenceSet& set_for(int k) const { return sets[static_cast<size_t>(k) % sets.size()]; }
 };
 
-// Evaluates every joint of a set at t into q, dq, ddq (each of length n).
+/// \brief Evaluates every joint of a set at t into q, dq, ddq (each of length n).
+/// \param set the references, one per joint
+/// \param t time, s
+/// \param[out] q q_d(t)
+/// \param[out] dq q_d'(t)
+/// \param[out] ddq q_d''(t)
 void eval_reference(const ReferenceSet& set, double t, Vec& q, Vec& dq, Vec& ddq);
 
-// The paper's alternating schedule (46)-(47).
+/// \brief The paper's alternating schedule (46)-(47). \return it
 ReferenceSchedule paper_reference_schedule();
 
 }  // namespace ilc
