@@ -1,5 +1,8 @@
-// Synthetic identification data: the true arm tracks an excitation under a PD law (the plant's
-// ArmOde, CVODES), sampled on a uniform grid; measured q and tau get seeded Gaussian noise.
+/// \file
+/// \brief Synthetic identification data: the true arm tracks an excitation under a PD law.
+///
+/// The plant's ArmOde, CVODES, sampled on a uniform grid; measured q and tau get seeded Gaussian
+/// noise.
 #pragma once
 
 #include <cstdint>
@@ -12,44 +15,61 @@
 
 namespace ilc::identify {
 
+/// \brief A PD tracking law.
 struct PdLaw {
-  Vec kp, kd;  // n each: tau = Kp (q_d - q) + Kd (q_d' - q')
+  ///@{
+  Vec kp, kd;  ///< n each: tau = Kp (q_d - q) + Kd (q_d' - q')
+  ///@}
 };
 
+/// \brief How the synthetic experiment is made: its length, sampling, law and noise.
 struct SyntheticSpec {
-  double duration = 0.0;     // s; 0: one period of the excitation
-  double sample_step = 2e-3; // s
-  PdLaw pd;
-  double q_noise = 1e-4;     // rad, standard deviation of the position noise
-  double tau_noise = 1e-2;   // N m, of the torque noise
-  std::uint64_t seed = 1;    // of the noise
-  SolverOptions solver;      // of the simulation (rtol 1e-10 by default here: data, not a test)
+  double duration = 0.0;     ///< s; 0: one period of the excitation
+  double sample_step = 2e-3; ///< s
+  PdLaw pd;                  ///< the tracking law
+  double q_noise = 1e-4;     ///< rad, standard deviation of the position noise
+  double tau_noise = 1e-2;   ///< N m, of the torque noise
+  std::uint64_t seed = 1;    ///< of the noise
+  SolverOptions solver;      ///< of the simulation (rtol 1e-10 by default here: data, not a test)
+  /// \brief The defaults, with the solver at rtol 1e-10, atol 1e-12.
   SyntheticSpec() {
     solver.rtol = 1e-10;
     solver.atol = 1e-12;
   }
-  void validate(int n) const;  // InputError naming the field (synthetic.<name>)
+  /// \brief InputError naming the field (`synthetic.<name>`). \param n the arm's joints
+  void validate(int n) const;
 };
 
+/// \brief A synthetic experiment: what is measured and the truth behind it.
 struct SyntheticData {
-  Measurement measured;      // noisy q and tau, no velocities
-  Measurement truth;         // noiseless q, tau and dq
-  Mat ddq;                   // noiseless q'' (samples x n)
-  Vec x0;                    // initial state [q, q'] (the excitation's at t = 0)
+  Measurement measured;      ///< noisy q and tau, no velocities
+  Measurement truth;         ///< noiseless q, tau and dq
+  Mat ddq;                   ///< noiseless q'' (samples x n)
+  Vec x0;                    ///< initial state [q, q'] (the excitation's at t = 0)
 };
 
-// The PD law tracking e, as the reference ArmOde reads.
+/// \brief The PD law tracking e, as the reference ArmOde reads.
+/// \param e the excitation
+/// \return its q_d and q_d'
 ArmOde::Reference tracking(const FourierExcitation& e);
 
-// Simulates arm (with parameters theta) from the excitation's initial state.
+/// \brief Simulates arm (with parameters theta) from the excitation's initial state.
+/// \param arm the model
+/// \param theta its parameters
+/// \param e the excitation tracked
+/// \param s the experiment's settings
+/// \return the measured and the true records
 SyntheticData simulate_excitation(const Manipulator& arm, const Vec& theta,
                                   const FourierExcitation& e, const SyntheticSpec& s);
 
-// Standard normal numbers from a std::mt19937_64 by Box-Muller on 53-bit uniforms: the same
-// numbers with every standard library (std::normal_distribution is not portable).
+/// \brief Standard normal numbers from a std::mt19937_64 by Box-Muller on 53-bit uniforms.
+///
+/// The same numbers with every standard library (std::normal_distribution is not portable).
 class Gaussian {
  public:
+  /// \brief A generator. \param seed the std::mt19937_64's seed
   explicit Gaussian(std::uint64_t seed) : gen_(seed) {}
+  /// \brief The next number. \return a standard normal number
   double operator()();
 
  private:
