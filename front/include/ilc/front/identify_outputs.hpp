@@ -1,7 +1,9 @@
-// The files of `ilc identify` (docs/guide/identify.md, "Outputs"), written from what
-// identify::identify computed: data.csv, validation_data.csv, residuals.csv, estimates.csv,
-// validation_torque.csv, the comparison's learned_theta.csv and j_history.csv, report.json, and
-// the plots.
+/// \file
+/// \brief The files of `ilc identify` (docs/guide/identify.md, "Outputs"), written from what
+/// identify::identify computed.
+///
+/// data.csv, validation_data.csv, residuals.csv, estimates.csv, validation_torque.csv, the
+/// comparison's learned_theta.csv and j_history.csv, report.json, and the plots.
 #pragma once
 
 #include <string>
@@ -10,15 +12,20 @@
 
 namespace ilc {
 
-// What only the files need: identify computes the same without them.
+/// \brief What only the files need: identify computes the same without them.
 struct IdentifyWriteOptions {
-  bool plots = true;         // the PNGs (gnuplot)
-  std::string command_line;  // recorded in report.json
+  bool plots = true;         ///< the PNGs (gnuplot)
+  std::string command_line;  ///< recorded in report.json
 };
 
-// Writes every output into dir, an existing folder (the program's staged output,
-// ilc/front/output_folder.hpp), each file atomically. `o` and `r` are the options identify ran
-// with and its result. Throws std::runtime_error naming the plot when gnuplot fails.
+/// \brief Writes every output into dir, each file atomically.
+///
+/// Throws std::runtime_error naming the plot when gnuplot fails.
+/// \param dir an existing folder (the program's staged output, ilc/front/output_folder.hpp)
+/// \param s the scenario
+/// \param o the options identify ran with
+/// \param r its result
+/// \param w plots and the command line
 void write_identify_outputs(const std::string& dir, const Scenario& s, const identify::IdentifyOptions& o,
                             const identify::IdentifyResult& r, const IdentifyWriteOptions& w);
 

@@ -1,7 +1,10 @@
+/// \file
+/// \brief The toolkit's version.
 #pragma once
 
 namespace ilc {
 
-const char* toolkit_version();  // the CMake project version
+/// \brief The toolkit's version. \return the CMake project version
+const char* toolkit_version();
 
 }  // namespace ilc
