@@ -33,7 +33,7 @@ struct IdentifyOptions {
   std::string data;              ///< a user's log (CSV); empty: synthetic data of the scenario's arm
   IdentifyMethod method = IdentifyMethod::kBoth;  ///< the methods
   ///@{
-  /// Synthetic noise (standard deviations, rad and N m); unset: the IdentificationSpec's.
+  /// \brief Synthetic noise (standard deviations, rad and N m); unset: the IdentificationSpec's.
   std::optional<double> q_noise, tau_noise;
   ///@}
   std::uint64_t seed = 1;        ///< excitation design and noise; validation: validation_seed(seed)
@@ -68,7 +68,7 @@ struct IdentifyResult {
   std::optional<Vec> truth;                ///< synthetic data: the scenario arm's theta
   std::optional<ExcitationDesign> excitation;  ///< synthetic data: the designed excitation
   ///@{
-  /// one output-error simulation (the first segment) without and with sensitivities, s: medians of 5
+  /// \brief one output-error simulation (the first segment) without and with sensitivities, s: medians of 5
   double seconds_without_sensitivities = 0.0, seconds_with_sensitivities = 0.0;
   ///@}
   int sensitivity_parameters = 0;          ///< the parameters with sensitivities in that timing (m, plus 2n with segments)

@@ -13,7 +13,7 @@ namespace ilc {
 /// \param content all of its bytes
 void write_file_atomic(const std::string& path, const std::string& content);
 
-/// \brief A temporary path next to `path` for a writer (e.g. gnuplot) that must create the file
+/// \brief A temporary path next to `path` for a writer (such as gnuplot) that must create the file
 /// itself; commit with rename_into_place().
 /// \param path the file to be written
 /// \return the temporary path, in the same folder

@@ -38,8 +38,8 @@ struct SolverOptions {
 /// \brief The integrator's counters over one integrate() call (CVODES's names).
 struct SolverStats {
   ///@{
-  /// steps, right-hand-side evaluations, those for the difference-quotient Jacobian, error-test
-  /// failures
+  /// \brief steps, right-hand-side evaluations, those for the difference-quotient Jacobian,
+  /// error-test failures
   long steps = 0, rhs_evals = 0, rhs_evals_jac = 0, err_test_fails = 0;
   ///@}
   ///@{
@@ -56,7 +56,7 @@ class Plant {
   using Sampler = std::function<void(int, double, const double*, const double*)>;
   /// between(t, x(t)) is called at the end of every internal step shorter than the grid interval
   /// it ends in, when t is not a grid point: where the solution moves faster than the grid
-  /// resolves (e.g. the t = 0+ layer), so that a peak between grid points is seen.
+  /// resolves (such as the t = 0+ layer), so that a peak between grid points is seen.
   using StepSampler = std::function<void(double, const double*)>;
   virtual ~Plant() = default;
   /// \brief Integrates sys from x0 at grid.front() to grid.back(). Throws SolverError on any

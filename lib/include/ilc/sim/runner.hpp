@@ -27,8 +27,8 @@ struct SignalTable {
   int column(const std::string& name) const;
 };
 
-/// \brief The pieces of the Lyapunov functional L_k = V_k + theta_err_integral / (2 gamma1)
-/// + dbar_err_integral / (2 gamma2) (21), one entry per grid point.
+/// \brief The pieces of the Lyapunov functional L_k = V_k + theta_err_integral / (2 gamma1) +
+/// dbar_err_integral / (2 gamma2) (21), one entry per grid point.
 ///
 /// The integrals are NaN without quadratures.
 struct LyapunovTrace {

@@ -26,7 +26,7 @@ struct Evaluation {
 
 /// \brief The algorithm and the budgets of a search.
 struct SearchOptions {
-  /// An NLopt name without the NLOPT_ prefix, or GLOBAL+LOCAL (e.g. GN_DIRECT_L+LN_SBPLX): the
+  /// An NLopt name without the NLOPT_ prefix, or GLOBAL+LOCAL (such as GN_DIRECT_L+LN_SBPLX): the
   /// local algorithm polishes from the global stage's best point.
   std::string algorithm = "LN_SBPLX";
   int max_evaluations = 200;     ///< of both stages together

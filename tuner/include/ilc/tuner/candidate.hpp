@@ -53,7 +53,7 @@ struct CandidateResult {
   double objective = HUGE_VAL;   ///< aggregated over the draws; HUGE_VAL when failed
   std::vector<double> per_draw;  ///< each draw's objective
   ///@{
-  /// Max over draws and iterations k = 0..K-1, per joint: what the limits constrain.
+  /// \brief Max over draws and iterations k = 0..K-1, per joint: what the limits constrain.
   Vec peak_torque, torque_rate, torque_rms;
   ///@}
   double wall_seconds = 0.0;  ///< the candidate's wall time
@@ -71,7 +71,7 @@ int num_constraints(const ArmLimits& l);
 /// \param r the candidate
 /// \return g
 Vec constraints(const ArmLimits& l, const CandidateResult& r);
-/// \brief The constraint names in that order, e.g. torque_2.
+/// \brief The constraint names in that order, such as torque_2.
 /// \param l the limits
 /// \return the names
 std::vector<std::string> constraint_names(const ArmLimits& l);

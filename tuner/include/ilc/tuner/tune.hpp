@@ -64,7 +64,7 @@ struct TuneResult {
   ///@}
   bool feasible = false;              ///< the best point meets every limit
   ///@{
-  /// evaluations of the search stages; of the whole run; failed ones; infeasible ones; repeats of
+  /// \brief evaluations of the search stages; of the whole run; failed ones; infeasible ones; repeats of
   /// a point already evaluated at the same tolerance and draws (its result reused)
   int search_evaluations = 0, evaluations = 0, failed = 0, infeasible = 0, reused = 0;
   ///@}
