@@ -71,7 +71,8 @@ struct IdentifyResult {
   /// \brief one output-error simulation (the first segment) without and with sensitivities, s: medians of 5
   double seconds_without_sensitivities = 0.0, seconds_with_sensitivities = 0.0;
   ///@}
-  int sensitivity_parameters = 0;          ///< the parameters with sensitivities in that timing (m, plus 2n with segments)
+  /// The parameters with sensitivities in that timing (m, plus 2n with segments).
+  int sensitivity_parameters = 0;
   std::optional<Comparison> comparison;     ///< every run of the comparison, and their medians
 
   /// The records and settings used, and the per-sample series the outputs tabulate: the names of

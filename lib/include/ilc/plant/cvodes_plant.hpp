@@ -43,7 +43,8 @@ struct SolverStats {
   long steps = 0, rhs_evals = 0, rhs_evals_jac = 0, err_test_fails = 0;
   ///@}
   ///@{
-  long nonlin_iters = 0, nonlin_conv_fails = 0, jac_evals = 0;  ///< Newton iterations, their convergence failures, Jacobians
+  /// \brief Newton iterations, their convergence failures, Jacobian evaluations
+  long nonlin_iters = 0, nonlin_conv_fails = 0, jac_evals = 0;
   ///@}
 };
 

@@ -24,7 +24,8 @@ struct JointReference {
   };
   Kind kind = Kind::kPolynomial;  ///< the form
   ///@{
-  double offset = 0.0, amplitude = 0.0, omega = 0.0, phase = 0.0;  ///< a sinusoid's; omega in rad/s, phase in rad
+  /// \brief A sinusoid's offset, amplitude, omega (rad/s) and phase (rad).
+  double offset = 0.0, amplitude = 0.0, omega = 0.0, phase = 0.0;
   ///@}
   bool use_sin = false;  ///< a sinusoid's f = sin; false: cos
   std::vector<double> coefficients;  ///< c_0, c_1, ... for a polynomial

@@ -71,7 +71,8 @@ struct TuneResult {
   std::string stop_reason;            ///< why the search stopped
   std::vector<ToleranceCheck> checks;  ///< the tolerance checks, in order
   ///@{
-  std::optional<CandidateResult> holdout_start, holdout_best;  ///< the start and the best on the held-out draws
+  /// \brief The start and the best point on the held-out draws.
+  std::optional<CandidateResult> holdout_start, holdout_best;
   ///@}
   std::vector<std::pair<int, double>> best_so_far;  ///< (evaluation, best search value) of the search
   ///@{
