@@ -1,7 +1,11 @@
-// The core's sections of a scenario file, one field table each (the vocabulary and the visitors'
-// members are in ilc/core/fields.hpp). Every function below names every key of its section; the
-// reader, the writer, validate() and the key reference all visit these, so a new key is one line
-// here. The order of the lines is the order in which files are written.
+/// \file
+/// \brief The core's sections of a scenario file, one field table each (the vocabulary and the
+/// visitors' members are in ilc/core/fields.hpp).
+///
+/// Every function below names every key of its section; the reader, the writer, validate() and
+/// the key reference all visit these, so a new key is one line here. The order of the lines is
+/// the order in which files are written. Each describe function takes its section as T& with T
+/// the section's type, const or not.
 #pragma once
 
 #include <vector>
@@ -11,12 +15,14 @@
 
 namespace ilc::fields {
 
-// Each describe function takes its section as T& with T the section's type, const or not.
-
-// The arm's type word; a custom arm (ArmType::kCustom) has no file form.
+/// \brief The arm's type words; a custom arm (ArmType::kCustom) has no file form.
 inline constexpr Choice<ArmType> kArmTypes[] = {{"planar_2link", ArmType::kPlanar2Link}, {"urdf", ArmType::kUrdf}};
 
-// arm, type planar_2link: the paper's point masses at the link ends.
+/// \brief `arm`, type planar_2link: the paper's point masses at the link ends.
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam A ArmSpec, const or not
+/// \param v the visitor
+/// \param a the section
 template <class V, class A>
 void describe_planar_2link(V&& v, A& a) {
   auto& p = a.planar_2link;
@@ -28,12 +34,18 @@ void describe_planar_2link(V&& v, A& a) {
   v.number("g", p.g, Need::kRequired, Rule::kNonNegative, "m/s^2, gravity, along -y of the plane");
 }
 
+/// \brief The words of arm.parameters.
 inline constexpr Choice<ArmParameters> kArmParameters[] = {{"base", ArmParameters::kBase},
                                                            {"standard", ArmParameters::kStandard}};
+/// \brief The words of arm.friction.
 inline constexpr Choice<ArmFriction> kArmFriction[] = {{"ignore", ArmFriction::kIgnore},
                                                        {"simulate", ArmFriction::kSimulate}};
 
-// arm, type urdf: the serial chain base_link -> tip_link of a URDF file.
+/// \brief `arm`, type urdf: the serial chain base_link -> tip_link of a URDF file.
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam A ArmSpec, const or not
+/// \param v the visitor
+/// \param a the section
 template <class V, class A>
 void describe_urdf_arm(V&& v, A& a) {
   v.choice("type", a.type, kArmTypes, Need::kRequired, "urdf: the chain's inertias and joints from the file");
@@ -52,11 +64,18 @@ void describe_urdf_arm(V&& v, A& a) {
            "rad/s: simulated Coulomb friction is F tanh(q' / this)");
 }
 
+/// \brief The words of a sinusoid's function: cos or sin (JointReference::use_sin and the
+/// disturbance's use_sin).
 inline constexpr Choice<bool> kWave[] = {{"cos", false}, {"sin", true}};
+/// \brief The words of a joint reference's type.
 inline constexpr Choice<JointReference::Kind> kReferenceKinds[] = {{"sinusoid", JointReference::Kind::kSinusoid},
                                                                   {"polynomial", JointReference::Kind::kPolynomial}};
 
-// references.sets[k][j], type sinusoid.
+/// \brief references.sets[k][j], type sinusoid.
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam R JointReference, const or not
+/// \param v the visitor
+/// \param r the section
 template <class V, class R>
 void describe_sinusoid(V&& v, R& r) {
   v.choice("type", r.kind, kReferenceKinds, Need::kRequired, "sinusoid");
@@ -67,7 +86,11 @@ void describe_sinusoid(V&& v, R& r) {
   v.choice("function", r.use_sin, kWave, Need::kOptional, "f");
 }
 
-// references.sets[k][j], type polynomial.
+/// \brief references.sets[k][j], type polynomial.
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam R JointReference, const or not
+/// \param v the visitor
+/// \param r the section
 template <class V, class R>
 void describe_polynomial(V&& v, R& r) {
   v.choice("type", r.kind, kReferenceKinds, Need::kRequired, "polynomial");
@@ -75,11 +98,18 @@ void describe_polynomial(V&& v, R& r) {
            "c_0, c_1, ...: q_d = sum c_i t^i (rad, t in s)");
 }
 
+/// \brief The words of references.schedule.
 inline constexpr Choice<ReferenceSchedule::Kind> kSchedules[] = {
     {"same", ReferenceSchedule::Kind::kSame},
     {"alternating", ReferenceSchedule::Kind::kAlternating},
     {"cycle", ReferenceSchedule::Kind::kCycle}};
 
+/// \brief `references`: the schedule and the sets (each joint reference by describe_sinusoid() or
+/// describe_polynomial()).
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam R ReferenceSchedule, const or not
+/// \param v the visitor
+/// \param r the section
 template <class V, class R>
 void describe_references(V&& v, R& r) {
   v.choice("schedule", r.kind, kSchedules, Need::kRequired,
@@ -89,6 +119,11 @@ void describe_references(V&& v, R& r) {
                "polynomial; same needs 1 set, alternating 2, cycle any");
 }
 
+/// \brief `initial_state`: (45)'s bases and spreads of q(0) and q'(0).
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam I InitialStateSpec, const or not
+/// \param v the visitor
+/// \param s the section
 template <class V, class I>
 void describe_initial_state(V&& v, I& s) {
   const char* base = "rad (q) or rad/s (dq), one per joint: (45)'s x_j(0) = base_j + spread_j r, r uniform on [0, 1]";
@@ -103,16 +138,28 @@ void describe_initial_state(V&& v, I& s) {
   });
 }
 
-// The disturbance section as the file has it, a list per key (DisturbanceModel keeps a record
-// per joint).
+/// \brief The disturbance section as the file has it, a list per key (DisturbanceModel keeps a
+/// record per joint).
 struct DisturbanceColumns {
-  Vec amplitude, omega, phase, bound;
-  std::vector<bool> use_sin;
+  ///@{
+  Vec amplitude, omega, phase, bound;  ///< per joint, the keys of the same names
+  ///@}
+  std::vector<bool> use_sin;  ///< per joint, the key `function`: sin (true) or cos
 };
+/// \brief The columns of a disturbance model.
+/// \param d the model
+/// \return its lists, one per key
 DisturbanceColumns columns_of(const DisturbanceModel& d);
-// The model of columns whose lists have one length (phase may be empty: zeros).
+/// \brief The model of columns whose lists have one length (phase may be empty: zeros).
+/// \param c the columns
+/// \return the model
 DisturbanceModel model_of(const DisturbanceColumns& c);
 
+/// \brief `disturbance`: d_j(t) per joint and its bound d_{j,m}.
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam C DisturbanceColumns, const or not
+/// \param v the visitor
+/// \param c the section
 template <class V, class C>
 void describe_disturbance(V&& v, C& c) {
   v.vector("amplitude", c.amplitude, Size::kPerJoint, Rule::kFinite, Need::kRequired,
@@ -124,11 +171,20 @@ void describe_disturbance(V&& v, C& c) {
            "N m, d_{j,m} of (20)-(21); must be >= |amplitude_j|");
 }
 
+/// \brief The words of controller.theta_in_control.
 inline constexpr Choice<bool> kThetaInControl[] = {{"saturated", true}, {"unsaturated", false}};
+/// \brief The words of controller.rectify_regressor.
 inline constexpr Choice<bool> kRectifyRegressor[] = {{"as-printed", true}, {"sliding", false}};
+/// \brief The words of controller.desired_error.
 inline constexpr Choice<bool> kDesiredError[] = {{"from-initial-error", true}, {"zero", false}};
+/// \brief The words on and off (controller.projection).
 inline constexpr Choice<bool> kOnOff[] = {{"on", true}, {"off", false}};
 
+/// \brief `controller`: the gains (a row of kGainFields each) and the ablation switches.
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam S SchemeOptions, const or not
+/// \param v the visitor
+/// \param c the section
 template <class V, class S>
 void describe_controller(V&& v, S& c) {
   for (const GainField& f : kGainFields)
@@ -143,6 +199,11 @@ void describe_controller(V&& v, S& c) {
            "ablation: off stores thetahat_k and d*_k without the projection of (18)-(19)");
 }
 
+/// \brief `time`: the trial length, the correction interval and the grid.
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam T TimeSpec, const or not
+/// \param v the visitor
+/// \param t the section
 template <class V, class T>
 void describe_time(V&& v, T& t) {
   v.number("T", t.T, Need::kRequired, Rule::kPositive, "s, the trial length");
@@ -155,9 +216,15 @@ void describe_time(V&& v, T& t) {
             "extra nodes grid_step / 2^j, j = 1..this, of the learned signals in the t = 0+ layer");
 }
 
+/// \brief The words of solver.method.
 inline constexpr Choice<SolverOptions::Method> kMethods[] = {{"bdf", SolverOptions::Method::kBdf},
                                                              {"rk4", SolverOptions::Method::kRk4}};
 
+/// \brief `solver`: the integrator and its tolerances and budgets.
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam O SolverOptions, const or not
+/// \param v the visitor
+/// \param o the section
 template <class V, class O>
 void describe_solver(V&& v, O& o) {
   v.choice("method", o.method, kMethods, Need::kOptional,
@@ -175,6 +242,11 @@ void describe_solver(V&& v, O& o) {
   v.integer("max_order", o.max_order, 1, 5, Need::kOptional, "BDF order limit");
 }
 
+/// \brief `run`: the iterations, the seed, what is stored, explicit draws and disturbance shapes.
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam S Scenario (the section's fields are the scenario's own), const or not
+/// \param v the visitor
+/// \param s the section
 template <class V, class S>
 void describe_run(V&& v, S& s) {
   v.integer("iterations", s.iterations, 1, kMaxIterations, Need::kRequired, "k = 0 .. iterations - 1");
@@ -190,6 +262,11 @@ void describe_run(V&& v, S& s) {
                "equally spaced knots on [0, T]; they replace the disturbance model in those iterations");
 }
 
+/// \brief `limits`: what the arm can do (ArmLimits).
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam L ArmLimits, const or not
+/// \param v the visitor
+/// \param l the section
 template <class V, class L>
 void describe_limits(V&& v, L& l) {
   v.vector("torque", l.torque, Size::kPerJoint, Rule::kPositive, Need::kOptional,
