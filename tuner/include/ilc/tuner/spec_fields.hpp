@@ -1,5 +1,6 @@
-// The tuner's section of a scenario file, `tuning`, as a field table (ilc/core/fields.hpp): the
-// reader, the writer, validate() and the key reference all visit it.
+/// \file
+/// \brief The tuner's section of a scenario file, `tuning`, as a field table (ilc/core/fields.hpp):
+/// the reader, the writer, validate() and the key reference all visit it.
 #pragma once
 
 #include "ilc/core/fields.hpp"
@@ -11,9 +12,14 @@ using ilc::fields::Choice;
 using ilc::fields::Need;
 using ilc::fields::Rule;
 
+/// \brief The words of tuning.parameters.GAIN.scale.
 inline constexpr Choice<bool> kScales[] = {{"log", true}, {"linear", false}};
 
-// tuning.parameters.<gain>: one searched gain's bounds.
+/// \brief tuning.parameters.GAIN: one searched gain's bounds.
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam P TunedParameter, const or not
+/// \param v the visitor
+/// \param p the section
 template <class V, class P>
 void describe_tuned_parameter(V&& v, P& p) {
   v.number("lower", p.lower, Need::kRequired, Rule::kPositive, "the search box's lower bound; must be < upper");
@@ -21,14 +27,24 @@ void describe_tuned_parameter(V&& v, P& p) {
   v.choice("scale", p.log_scale, kScales, Need::kOptional, "searched as log(x) (the gains span decades) or as x");
 }
 
+/// \brief The words of tuning.objective.
 inline constexpr Choice<TuningObjective> kObjectives[] = {{"tracking", TuningObjective::kTracking},
                                                           {"bound-ratio", TuningObjective::kBoundRatio}};
+/// \brief The words of tuning.error.measure.
 inline constexpr Choice<ErrorMeasure> kMeasures[] = {{"max", ErrorMeasure::kMax}, {"rms", ErrorMeasure::kRms}};
+/// \brief The words of tuning.error.joints.
 inline constexpr Choice<JointCombination> kJoints[] = {{"worst", JointCombination::kWorst},
                                                        {"euclidean", JointCombination::kEuclidean}};
+/// \brief The words of tuning.aggregate.
 inline constexpr Choice<DrawAggregate> kAggregates[] = {
     {"mean", DrawAggregate::kMean}, {"worst", DrawAggregate::kWorst}, {"quantile", DrawAggregate::kQuantile}};
 
+/// \brief `tuning`: the search, its objective, the draws and the budgets (each searched gain's
+/// bounds by describe_tuned_parameter()).
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam T TuningSpec, const or not
+/// \param v the visitor
+/// \param t the section
 template <class V, class T>
 void describe_tuning(V&& v, T& t) {
   v.structured("parameters", Need::kRequired, "mapping of gain to {lower, upper, scale}",
