@@ -1,5 +1,6 @@
-// The identifier's section of a scenario file, `identification`, as a field table
-// (ilc/core/fields.hpp): the reader, the writer, validate() and the key reference all visit it.
+/// \file
+/// \brief The identifier's section of a scenario file, `identification`, as a field table
+/// (ilc/core/fields.hpp): the reader, the writer, validate() and the key reference all visit it.
 #pragma once
 
 #include "ilc/core/fields.hpp"
@@ -11,6 +12,12 @@ using ilc::fields::Need;
 using ilc::fields::Rule;
 using ilc::fields::Size;
 
+/// \brief `identification`: the excitation, the synthetic experiment, the preprocessing and the
+/// output error; every key is optional.
+/// \tparam V a visitor of ilc/core/fields.hpp's vocabulary
+/// \tparam I IdentificationSpec, const or not
+/// \param v the visitor
+/// \param s the section
 template <class V, class I>
 void describe_identification(V&& v, I& s) {
   v.integer("harmonics", s.harmonics, 1, 50, Need::kOptional, "of the excitation's Fourier series per joint");
