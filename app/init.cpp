@@ -49,11 +49,33 @@ std::string header(const InitOptions& o, const ScenarioFile& f) {
          "  ilc verify TUNED.yaml         Theorem 1's claims at the tuned gains";
 }
 
-// The check: the first two iterations of the error-tracking scheme, and what they cost.
+// The peaks of the check run against the limits, with what to make of a broken one.
+void report_limits(const Scenario& s, const RunResult& r) {
+  Vec peak = r.records[0].peak_abs_tau, rate = r.records[0].max_tau_rate;
+  for (const IterationRecord& k : r.records) {
+    peak = peak.cwiseMax(k.peak_abs_tau);
+    rate = rate.cwiseMax(k.max_tau_rate);
+  }
+  std::cerr << "  peak |tau|: " << numbers(peak, "N m");
+  if (s.limits.torque.size() == 0) {
+    std::cerr << "; no torque limits (the URDF gives no effort for every joint): add limits.torque for ilc tune\n";
+    return;
+  }
+  std::cerr << "; limits.torque (the URDF's efforts unless given): " << numbers(s.limits.torque, "N m") << "\n";
+  if ((peak.array() > s.limits.torque.array()).any())
+    std::cerr << "  the paper's gains exceed a torque limit on this arm: ilc tune searches gains that keep to it\n";
+  if (s.limits.torque_rate.size() == 0) return;
+  std::cerr << "  max torque rate: " << numbers(rate, "N m/s") << "; limits.torque_rate: "
+            << numbers(s.limits.torque_rate, "N m/s") << "\n";
+  if ((rate.array() > s.limits.torque_rate.array()).any())
+    std::cerr << "  the paper's gains exceed a torque-rate limit: tau_k(0) = 0 in every iteration, so once the law has "
+                 "learned the gravity torque the first grid step jumps to it; ilc tune scores the start as infeasible and "
+                 "searches gains that keep to the limit (docs/guide/new-arm.md, What to edit)\n";
+}
+
+// The check: the error-tracking scheme's iterations at the paper's gains, and what they cost.
 int check_run(const ScenarioFile& f) {
-  Scenario s = f.scenario;
-  s.iterations = 2;
-  s.store = {0, 1};
+  const Scenario& s = f.scenario;
   RunOptions options;
   options.quadratures = false;
   const auto t0 = std::chrono::steady_clock::now();
@@ -61,30 +83,24 @@ int check_run(const ScenarioFile& f) {
   try {
     r = run_scheme(s, Scheme::kErrorTracking, scenario_draws(s), options);
   } catch (const SolverError& e) {
-    std::cerr << "ilc init: the scenario is written, but its first iterations failed: " << e.what()
-              << "\n  (docs/guide/new-arm.md, \"When the first run fails\")\n";
+    std::cerr << "ilc init: the scenario is written, but its run failed: " << e.what()
+              << "\n  (docs/guide/new-arm.md, When a run fails)\n";
     return 1;
   }
-  const double per_iteration = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() / 2;
-  const double run = per_iteration * f.scenario.iterations;
+  const double run = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const int cores = std::max(1u, std::thread::hardware_concurrency());
   const tuner::TuningSpec& T = f.tuning;
   const int rounds = (T.draws + cores - 1) / cores;  // a candidate's draws run side by side
   const double tune = run * ((T.max_evals + 1) * rounds + (T.holdout_draws + cores - 1) / cores + rounds);
-  for (const std::string& w : broken_assumptions(f.scenario)) std::cerr << "ilc init: warning: " << w << "\n";
-  Vec peak = r.records[0].peak_abs_tau.cwiseMax(r.records[1].peak_abs_tau);
-  char line[256];
-  std::snprintf(line, sizeof line, "ilc init: checked: 2 iterations ran, %.2f s each here; a %d-iteration run about %.0f s, "
-                "the tuning budget at least %.0f min on %d cores (stiffer gains the search tries run slower)\n", per_iteration, f.scenario.iterations, run, tune / 60, cores);
-  std::cerr << line << "  peak |tau| of iterations 0-1: " << numbers(peak, "N m");
-  if (s.limits.torque.size() > 0) {
-    std::cerr << "; limits.torque (the URDF's efforts unless given): " << numbers(s.limits.torque, "N m");
-    if ((peak.array() > s.limits.torque.array()).any())
-      std::cerr << "\n  the paper's gains already exceed a torque limit on this arm: ilc tune searches gains that keep to it";
-  } else {
-    std::cerr << "; no torque limits (the URDF gives no effort for every joint): add limits.torque for ilc tune";
-  }
-  std::cerr << "\n";
+  for (const std::string& w : broken_assumptions(s)) std::cerr << "ilc init: warning: " << w << "\n";
+  char line[400];
+  std::snprintf(line, sizeof line,
+                "ilc init: checked: the error-tracking scheme's %d iterations at the paper's gains ran in %.1f s here, "
+                "J_0 = %.3g -> J_%d = %.3g;\n  the tuning budget takes at least %.0f min on %d cores (stiff candidates take "
+                "more solver steps: two tuning runs tried took 3-4 times this)\n",
+                s.iterations, run, r.records.front().J, s.iterations - 1, r.records.back().J, tune / 60, cores);
+  std::cerr << line;
+  report_limits(s, r);
   return 0;
 }
 

@@ -11,8 +11,8 @@ struct InitOptions {
   std::string out;   // empty: stdout
 };
 
-// Writes the scenario (stdout or `out`, never over an existing file) and runs its first two
-// iterations as a check, reporting the cost and what to do next on stderr. Returns 0 done, 1 the
+// Writes the scenario (stdout or `out`, never over an existing file) and runs the error-tracking
+// scheme on it as a check, reporting the cost and the peaks against the limits on stderr. Returns 0 done, 1 the
 // check run failed (the scenario is still written, to be edited), 2 bad input.
 int init(const InitOptions& o);
 

@@ -258,9 +258,9 @@ CLI::App* add_init(CLI::App& app, InitOptions& o) {
       "Write a commented starting scenario for a URDF arm (the chain --base -> --tip), every value\n"
       "chosen from the arm: references inside its joint limits, a disturbance scaled to its gravity\n"
       "loads, the paper's gains, a tuning section whose budget fits the five gains. The scenario goes\n"
-      "to stdout (or --out, never over an existing file); its first two iterations are then run as a\n"
-      "check, with their cost and peak torques on stderr. Exit codes: 0 done, 1 the check run failed\n"
-      "(the scenario is still written), 2 bad input.");
+      "to stdout (or --out, never over an existing file); the error-tracking scheme then runs it at the\n"
+      "paper's gains as a check, with its cost, peak torques and torque rates against the limits on\n"
+      "stderr. Exit codes: 0 done, 1 the check run failed (the scenario is still written), 2 bad input.");
   in->add_option("urdf", o.urdf, "The arm's URDF file")->required()->check(CLI::ExistingFile);
   in->add_option("--base", o.base, "The link the chain starts from (fixed to the world)")->required();
   in->add_option("--tip", o.tip, "The link the chain ends at")->required();

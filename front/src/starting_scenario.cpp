@@ -16,6 +16,13 @@ double two_digits(double v) {
   return std::strtod(text, nullptr);
 }
 
+// v to six significant digits: a sum of two-digit values without its rounding noise.
+double six_digits(double v) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.6g", v);
+  return std::strtod(text, nullptr);
+}
+
 // v > 0 rounded down to two significant digits: an amplitude stays within the bounds it was
 // chosen under.
 double two_digits_down(double v) {
@@ -69,7 +76,7 @@ void choose_references(const ChainSpec& chain, Scenario& s) {
   for (int j = 0; j < n; ++j) {
     const double spread = chain.joints[static_cast<size_t>(j)].type == JointType::prismatic ? 0.005 : 0.05;
     I.q_spread[j] = spread;
-    I.q_base[j] = a[static_cast<size_t>(j)].offset + a[static_cast<size_t>(j)].amplitude - spread / 2;
+    I.q_base[j] = six_digits(a[static_cast<size_t>(j)].offset + a[static_cast<size_t>(j)].amplitude - spread / 2);
   }
 }
 

@@ -25,7 +25,7 @@ BOOST_AUTO_TEST_CASE(the_starting_scenario_reads_back_and_keeps_to_the_arm) {
   const Result r = run(init_command(d) + " --out " + (d / "scenarios/my_arm.yaml"));
   BOOST_TEST_MESSAGE(r.output);
   BOOST_REQUIRE_EQUAL(r.code, 0);
-  BOOST_TEST(contains(r.output, "ilc init: checked: 2 iterations ran"));
+  BOOST_TEST(contains(r.output, "ilc init: checked: the error-tracking scheme's 21 iterations"));
   const std::string text = read(d / "scenarios/my_arm.yaml");
   BOOST_TEST(contains(text, "file: ../urdf/arm.urdf"));  // relative to the scenario's folder
   BOOST_TEST(contains(text, "  # s, the trial length\n  T: 4\n"));  // each key's meaning above it
