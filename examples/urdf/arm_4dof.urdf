@@ -1,7 +1,7 @@
 <?xml version="1.0" encoding="utf-8"?>
 <!-- arm4: a made-up 4-DOF desktop arm (base yaw, shoulder/elbow/wrist pitch), as a CAD export would give it:
      the arm docs/guide/new-arm.md was tried on by someone who had only the docs.
-     Masses and inertias from the CAD material assignments (aluminium links, motors lumped in). -->
+     Masses and inertias as a CAD material assignment would give them (aluminium links, motors lumped in). -->
 <robot name="arm4">
   <link name="base_link">
     <inertial>
