@@ -8,7 +8,6 @@
 
 #include "ilc/front/starting_scenario.hpp"
 #include "ilc/io/atomic_file.hpp"
-#include "ilc/io/csv.hpp"
 #include "ilc/sim/runner.hpp"
 #include "steps.hpp"
 
@@ -26,13 +25,32 @@ std::string name_from(const std::string& urdf) {
   return n;
 }
 
+// --name as validate() would take it, named as the option.
+void check_name(const std::string& name) {
+  Scenario s = paper_scenario();
+  s.name = name;
+  try {
+    validate(s);
+  } catch (const InputError& e) {
+    throw InputError("--name '" + name + "': must be letters, digits, '_', '-', '.' (not first): it names the output folders");
+  }
+}
+
+// Three significant digits: what a console line needs of a torque or a limit.
 std::string numbers(const Vec& v, const char* unit) {
   std::string s = "[";
   for (Eigen::Index i = 0; i < v.size(); ++i) {
-    if (i) s += ", ";
-    append_number(s, std::round(v[i] * 100) / 100);
+    char x[32];
+    std::snprintf(x, sizeof x, "%s%.3g", i ? ", " : "", v[i]);
+    s += x;
   }
   return s + "] " + unit;
+}
+
+// The URDF's efforts, the default torque limits, or what stands in for missing ones.
+std::string effort_text(const Scenario& s) {
+  if (s.limits.torque.size() == 0) return "(not given for every joint: no torque limits)";
+  return numbers(s.limits.torque, "N m");
 }
 
 std::string header(const InitOptions& o, const ScenarioFile& f) {
@@ -43,7 +61,10 @@ std::string header(const InitOptions& o, const ScenarioFile& f) {
          o.base + " -> " + o.tip + ", " + std::to_string(s.dof()) + " joints (" + joints + ").\n"
          "Each value was chosen from the arm (the choices: docs/guide/new-arm.md); each key's meaning is\n"
          "above it, and docs/guide/scenario-keys.md lists every key. Edit the references to your task,\n"
-         "the disturbance to what your arm meets, and limits to your actuators, then:\n"
+         "the disturbance to what your arm meets, and the limits to your actuators: without a limits\n"
+         "section the torque limits are the URDF's efforts " + effort_text(s) + ",\n"
+         "with a rate limit of 2 pi 50 Hz x those (limits: {torque: [...], torque_rate: [...]} sets them).\n"
+         "Then:\n"
          "  ilc simulate THIS.yaml        the paper's gains on this arm\n"
          "  ilc tune THIS.yaml            gains for it (the tuning section below)\n"
          "  ilc verify TUNED.yaml         Theorem 1's claims at the tuned gains";
@@ -58,7 +79,7 @@ void report_limits(const Scenario& s, const RunResult& r) {
   }
   std::cerr << "  peak |tau|: " << numbers(peak, "N m");
   if (s.limits.torque.size() == 0) {
-    std::cerr << "; no torque limits (the URDF gives no effort for every joint): add limits.torque for ilc tune\n";
+    std::cerr << "; no torque limits (the URDF does not give an effort for every joint): add limits.torque for ilc tune\n";
     return;
   }
   std::cerr << "; limits.torque (the URDF's efforts unless given): " << numbers(s.limits.torque, "N m") << "\n";
@@ -95,7 +116,8 @@ int check_run(const ScenarioFile& f) {
   for (const std::string& w : broken_assumptions(s)) std::cerr << "ilc init: warning: " << w << "\n";
   char line[400];
   std::snprintf(line, sizeof line,
-                "ilc init: checked: the error-tracking scheme's %d iterations at the paper's gains ran in %.1f s here, "
+                "ilc init: checked: the error-tracking scheme's %d iterations at the paper's mu, gamma1, gamma2, alpha, phi "
+                "ran in %.1f s here, "
                 "J_0 = %.3g -> J_%d = %.3g;\n  the tuning budget takes at least %.0f min on %d cores (stiff candidates take "
                 "more solver steps: two tuning runs tried took 3-4 times this)\n",
                 s.iterations, run, r.records.front().J, s.iterations - 1, r.records.back().J, tune / 60, cores);
@@ -108,28 +130,33 @@ int check_run(const ScenarioFile& f) {
 
 int init(const InitOptions& o) {
   const Ending end{"init", 3};
+  const Ending bad_out{"init", 2};  // an --out that cannot be written is bad input
   ScenarioFile f;
   std::string text;
   if (auto code = attempt(end, [&] {
         if (!o.out.empty() && fs::exists(fs::symlink_status(o.out)))
           throw InputError("--out " + o.out + ": exists; ilc init never writes over a file (remove it, or name another)");
+        if (!o.name.empty()) check_name(o.name);
         const std::string name = o.name.empty() ? name_from(o.urdf) : o.name;
         const std::string urdf = fs::absolute(o.urdf).lexically_normal().string();
         // Read back from its own text, which is what the user gets: limits then default to the URDF's.
-        f = parse_scenario_file(scenario_to_yaml(starting_scenario(urdf, o.base, o.tip, name)), "ilc init");
+        f = parse_scenario_file(scenario_to_yaml(starting_scenario(urdf, o.base, o.tip, name)), "the starting scenario");
         ScenarioFile written = f;
-        if (!o.out.empty())  // relative to the scenario's folder, as the reader resolves it
+        // Relative to the scenario's folder, lexically, as the reader joins them (fs::relative
+        // would resolve symbolic links, which the reader does not).
+        if (!o.out.empty())
           written.scenario.arm.urdf_file =
-              fs::relative(urdf, fs::absolute(o.out).parent_path().lexically_normal()).string();
+              fs::path(urdf).lexically_relative(fs::absolute(o.out).parent_path().lexically_normal()).string();
         written.scenario.limits = {};  // absent: the URDF's efforts, as the header says
         text = scenario_to_commented_yaml(written, header(o, f));
       }))
     return *code;
   if (o.out.empty()) {
     std::cout << text << std::flush;
-  } else if (auto code = attempt(end, [&] {
+  } else if (auto code = attempt(bad_out, [&] {
                fs::create_directories(fs::absolute(o.out).parent_path());
-               write_file_atomic(o.out, text);
+               write_new_file_atomic(o.out, text);
+               f = load_scenario_file(o.out);  // the check runs what the file says
              })) {
     return *code;
   }

@@ -13,7 +13,7 @@ struct InitOptions {
 
 // Writes the scenario (stdout or `out`, never over an existing file) and runs the error-tracking
 // scheme on it as a check, reporting the cost and the peaks against the limits on stderr. Returns 0 done, 1 the
-// check run failed (the scenario is still written, to be edited), 2 bad input.
+// check run failed (the scenario is still written, to be edited), 2 bad input, 3 could not complete.
 int init(const InitOptions& o);
 
 }  // namespace ilc::app

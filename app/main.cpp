@@ -260,7 +260,8 @@ CLI::App* add_init(CLI::App& app, InitOptions& o) {
       "loads, the paper's gains, a tuning section whose budget fits the five gains. The scenario goes\n"
       "to stdout (or --out, never over an existing file); the error-tracking scheme then runs it at the\n"
       "paper's gains as a check, with its cost, peak torques and torque rates against the limits on\n"
-      "stderr. Exit codes: 0 done, 1 the check run failed (the scenario is still written), 2 bad input.");
+      "stderr. Exit codes: 0 done, 1 the check run failed (the scenario is still written), 2 bad input\n"
+      "(an --out that cannot be written among them), 3 could not complete.");
   in->add_option("urdf", o.urdf, "The arm's URDF file")->required()->check(CLI::ExistingFile);
   in->add_option("--base", o.base, "The link the chain starts from (fixed to the world)")->required();
   in->add_option("--tip", o.tip, "The link the chain ends at")->required();

@@ -52,7 +52,7 @@ void parse_disturbance(const Field& f, DisturbanceModel& D) {
   const Eigen::Index n = c.amplitude.size();
   for (const auto& [name, size] : {std::pair{"function", static_cast<Eigen::Index>(c.use_sin.size())},
                                    {"omega", c.omega.size()}, {"phase", c.phase.size()}})
-    if (size != n && !(name == std::string("phase") && size == 0))
+    if (size != n && !(name == std::string("phase") && !f.has("phase")))
       throw InputError("scenario: disturbance." + std::string(name) + " has " + std::to_string(size) +
                        " entries: must match disturbance.amplitude (" + std::to_string(n) + ")");
   D = fields::model_of(c);

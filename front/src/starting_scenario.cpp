@@ -27,7 +27,7 @@ double six_digits(double v) {
 // chosen under.
 double two_digits_down(double v) {
   const double r = two_digits(v);
-  return r <= v ? r : r - std::pow(10.0, std::floor(std::log10(r)) - 1);
+  return r <= v ? r : two_digits(r - std::pow(10.0, std::floor(std::log10(r)) - 1));  // again: no noise
 }
 
 // The smallest of 1, 2, 5 x 10^k at least v.

@@ -9,6 +9,9 @@
 #include <filesystem>
 #include <functional>
 #include <limits>
+#include <type_traits>
+
+#include <unistd.h>
 #include <string>
 
 #include "ilc/front/scenario_file.hpp"
@@ -36,12 +39,14 @@ double breaking(Rule r) {
   return 0.0;
 }
 
-// Breaks the target-th row it visits that has a rule (numbers, whole numbers, lists that are
-// given); `broken` names the row's field as the messages do. Rows without a rule count too, so
-// that `rows` is the table's length.
+// Breaks the target-th row it visits that has a rule (numbers, whole numbers above their range or
+// with `below` under it, lists that are given); `broken` names the row's field as the messages
+// do. Rows without a rule count too, so that `rows` is the table's length.
 struct RowBreaker {
   int target = 0;
+  bool below = false;
   int rows = 0;
+  bool integer_row = false;  // the broken row is a whole number
   std::string prefix, broken;
 
   template <class D>
@@ -49,8 +54,10 @@ struct RowBreaker {
     if (rows++ == target) x = breaking(r), broken = prefix + key;
   }
   template <class I>
-  void integer(const char* key, I& x, long, long hi, Need, const char*) {
-    if (rows++ == target) x = static_cast<I>(hi + 1), broken = prefix + key;
+  void integer(const char* key, I& x, long lo, long hi, Need, const char*) {
+    if (rows++ != target) return;
+    if (below && (lo == 0 && std::is_unsigned_v<I>)) return;  // no value of I is below 0
+    x = static_cast<I>(below ? lo - 1 : hi + 1), broken = prefix + key, integer_row = true;
   }
   template <class... A>
   void choice(const char*, A&&...) { ++rows; }
@@ -77,17 +84,20 @@ struct RowBreaker {
 using Describe = std::function<void(RowBreaker&, ScenarioFile&)>;
 
 // For every row of the table: break it in a copy of `valid`, run every validate(), and expect
-// the message to name the row. Returns how many rows were broken.
+// the message to name the row. Returns how many rows were broken (whole numbers count twice:
+// above and below their range).
 int break_each_row(const ScenarioFile& valid, const std::string& section, const Describe& describe) {
   int broken = 0;
+  for (int pass = 0; pass < 2; ++pass)
   for (int target = 0;; ++target) {
     ScenarioFile f = valid;
     RowBreaker b;
     b.target = target;
+    b.below = pass == 1;
     b.prefix = section + ".";
     describe(b, f);
     if (target >= b.rows) break;
-    if (b.broken.empty()) continue;  // a row without a rule, or an absent list
+    if (b.broken.empty() || (b.below && !b.integer_row)) continue;  // nothing to break, or not a whole number
     ++broken;
     std::string message;
     try {
@@ -109,8 +119,18 @@ ScenarioFile example(const std::string& name) {
 
 }  // namespace
 
+// Numbers and given lists: arm 5 (planar) + 3 (urdf: gravity, armature, friction_smoothing),
+// sinusoid 4, polynomial 1, initial_state 4, disturbance 4, controller 8, time 3, solver 5,
+// limits 3, tuning 4, tuned parameter 2, identification 12 (7 numbers, and 5 lists the paper
+// file gives) = 58. Whole numbers, above and below: time 1, solver 2, run 2 (the seed above
+// only: 3 breaks), tuning 3, identification 3 = 11 rows, 21 breaks. 58 + 21 = 79.
+constexpr int kRowsWithRules = 79;
+
 BOOST_AUTO_TEST_CASE(every_rule_of_every_table_is_enforced_under_its_name) {
-  const ScenarioFile paper = paper_scenario_file();
+  ScenarioFile paper = paper_scenario_file();
+  paper.scenario.limits.torque_rate = 100 * paper.scenario.limits.torque;  // the file has it off
+  paper.scenario.limits.torque_rms = paper.scenario.limits.torque;
+  BOOST_REQUIRE(paper.scenario.references.sets.at(1).at(0).kind == JointReference::Kind::kPolynomial);
   const ScenarioFile puma = example("puma560");  // a URDF arm, with armature
   BOOST_REQUIRE(puma.scenario.arm.armature.size() > 0);
   const auto core = [](auto describe) {
@@ -121,6 +141,9 @@ BOOST_AUTO_TEST_CASE(every_rule_of_every_table_is_enforced_under_its_name) {
   n += break_each_row(puma, "arm", core([](auto& b, Scenario& s) { fields::describe_urdf_arm(b, s.arm); }));
   n += break_each_row(paper, "references.sets[0][0]", core([](auto& b, Scenario& s) {
                         fields::describe_sinusoid(b, s.references.sets[0][0]);
+                      }));
+  n += break_each_row(paper, "references.sets[1][0]", core([](auto& b, Scenario& s) {
+                        fields::describe_polynomial(b, s.references.sets[1][0]);
                       }));
   n += break_each_row(paper, "initial_state",
                       core([](auto& b, Scenario& s) { fields::describe_initial_state(b, s.initial_state); }));
@@ -143,10 +166,11 @@ BOOST_AUTO_TEST_CASE(every_rule_of_every_table_is_enforced_under_its_name) {
   n += break_each_row(paper, "identification", [](RowBreaker& b, ScenarioFile& f) {
     identify::fields::describe_identification(b, f.identification);
   });
-  // The count of rows with a rule that the two files give: a table that lost its rows (or a
-  // visitor that stopped visiting them) would pass the loop above vacuously.
+  // Every row with a rule that the two files give, counted by hand from the tables (whole numbers
+  // twice, the seed once: nothing of its type is below 0): a table that lost a row, or a visitor
+  // that stopped visiting one, would otherwise pass the loops above vacuously.
   BOOST_TEST_MESSAGE("rows broken: " << n);
-  BOOST_TEST(n >= 60);
+  BOOST_TEST(n == kRowsWithRules);
 }
 
 // Every row survives scenario_to_yaml and back: the second writing equals the first (the first
@@ -161,20 +185,25 @@ BOOST_AUTO_TEST_CASE(every_section_reads_back_as_written) {
   }
 }
 
-// Texts that YAML would read otherwise unquoted (': ', ' #', quotes, a leading '-' or '&', 'on')
-// are written so that they read back unchanged.
+// Texts that YAML would read otherwise (': ', ' #', quotes, a leading '- ' or '&') are written
+// so that they read back unchanged: the algorithm's text is free, and a URDF path may hold them.
 BOOST_AUTO_TEST_CASE(texts_that_need_quotes_read_back_unchanged) {
   namespace fs = std::filesystem;
-  const fs::path dir = fs::temp_directory_path() / "ilc field: #1 'q' \"x\" & -y";
-  fs::create_directories(dir);
-  const fs::path urdf = dir / "- on: arm #.urdf";
-  fs::copy_file(std::string(ILC_SOURCE_DIR) + "/examples/urdf/arm_3dof.urdf", urdf, fs::copy_options::overwrite_existing);
+  struct Dir {
+    fs::path path = fs::temp_directory_path() / ("ilc field: #" + std::to_string(::getpid()) + " 'q' \"x\"");
+    ~Dir() { fs::remove_all(path); }
+  } dir;
+  fs::create_directories(dir.path);
+  const fs::path urdf = dir.path / "- on: arm #.urdf";
+  fs::copy_file(std::string(ILC_SOURCE_DIR) + "/examples/urdf/arm_3dof.urdf", urdf);
   ScenarioFile f = example("arm_3dof");
   f.scenario.arm.urdf_file = urdf.string();
   f.tuning = paper_scenario_file().tuning;
-  f.tuning.algorithm = "on";  // a YAML 1.1 boolean word: must stay the text
-  const ScenarioFile back = parse_scenario_file(scenario_to_yaml(f), "written");
-  BOOST_TEST(back.scenario.arm.urdf_file == urdf.string());
-  BOOST_TEST(back.tuning.algorithm == "on");
-  fs::remove_all(dir);
+  for (const std::string text : {"- &x: #y 'z' \"w\"", "&anchor", "*alias", "[x]", "a #b", "null", "~"}) {
+    f.tuning.algorithm = text;
+    const std::string yaml = scenario_to_yaml(f);
+    const ScenarioFile back = parse_scenario_file(yaml, "written");
+    BOOST_TEST(back.scenario.arm.urdf_file == urdf.string());
+    BOOST_TEST(back.tuning.algorithm == text);
+  }
 }

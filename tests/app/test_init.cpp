@@ -46,6 +46,7 @@ BOOST_AUTO_TEST_CASE(the_starting_scenario_reads_back_and_keeps_to_the_arm) {
         BOOST_TEST(r.offset - r.amplitude > js.lower);
         BOOST_TEST(r.offset + r.amplitude < js.upper);
       }
+      // (1 + 1e-12): the product of two rounded decimals, not the bound init computed with
       if (std::isfinite(js.velocity)) BOOST_TEST(r.amplitude * r.omega <= 0.5 * js.velocity * (1 + 1e-12));
     }
   // q(0) within its spread of q_d(0) = offset + amplitude (cosines)
@@ -87,5 +88,28 @@ BOOST_AUTO_TEST_CASE(a_chain_that_is_not_in_the_urdf_writes_nothing) {
   const Result r = run(init_command(d, "nope") + " --out " + (d / "x.yaml"));
   BOOST_TEST(r.code == 2);
   BOOST_TEST(contains(r.output, "tip link 'nope' is not a <link>"));
+  BOOST_TEST(!fs::exists(d / "x.yaml"));
+}
+
+// The URDF path is written relative to the scenario's folder as the reader joins them: lexically,
+// so that a folder reached through a symbolic link still finds the file; the check run reads the
+// written file itself.
+BOOST_AUTO_TEST_CASE(a_scenario_in_a_linked_folder_finds_its_urdf) {
+  TempDir d;
+  const std::string cmd = init_command(d);
+  fs::create_directories(d / "real/project");
+  fs::create_symlink(d / "real/project", d / "project");  // project -> real/project
+  const Result r = run(cmd + " --out " + (d / "project/arm.yaml"));
+  BOOST_TEST_MESSAGE(r.output);
+  BOOST_REQUIRE_EQUAL(r.code, 0);
+  BOOST_TEST(contains(read(d / "project/arm.yaml"), "file: ../urdf/arm.urdf"));
+  BOOST_TEST(load_scenario_file(d / "project/arm.yaml").scenario.arm.chain->dof() == 3);
+}
+
+BOOST_AUTO_TEST_CASE(a_bad_name_is_refused_as_the_option) {
+  TempDir d;
+  const Result r = run(init_command(d) + " --name 'my arm' --out " + (d / "x.yaml"));
+  BOOST_TEST(r.code == 2);
+  BOOST_TEST(contains(r.output, "ilc init: --name 'my arm': must be letters"));
   BOOST_TEST(!fs::exists(d / "x.yaml"));
 }

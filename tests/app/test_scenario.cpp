@@ -132,6 +132,9 @@ BOOST_AUTO_TEST_CASE(wrong_types_and_choices) {
 }
 
 BOOST_AUTO_TEST_CASE(other_rules) {
+  // An empty phase list is a list of the wrong length, not an absent one.
+  expect_refused(paper_with("  phase: [0.0, 0.0]", "  phase: []"),
+                 "disturbance.phase has 0 entries: must match disturbance.amplitude (2)");
   expect_refused(paper_with("  grid_step: 0.001", "  grid_step: 0.0007"),
                  "time.grid_step = 7e-04: must divide time.T");
   expect_refused(paper_with("  bound: [0.5, 0.5]", "  bound: [0.4, 0.5]"),
@@ -311,7 +314,7 @@ BOOST_AUTO_TEST_CASE(every_gain_of_the_table_is_read_written_checked_and_tunable
       Scenario& s = file.scenario;
       const double read = s.controller.gains.*f.member;
       const double round_trip = parse_scenario(scenario_to_yaml(file), "again").controller.gains.*f.member;
-      BOOST_TEST(read == 0.123456789);  // exact: a decimal read and written in 17 digits
+      BOOST_TEST(read == 0.123456789);  // exact: a decimal read and written in its shortest exact text
       BOOST_TEST(round_trip == 0.123456789);
       s.controller.gains.*f.member = 0.0;
       try {
@@ -337,7 +340,7 @@ BOOST_AUTO_TEST_CASE(every_gain_of_the_table_is_read_written_checked_and_tunable
 }
 
 // The core's paper_scenario(), built in code, is the scenario of the shipped paper file: written
-// out with the file's other sections, the two give the same text (every double in 17 digits).
+// out with the file's other sections, the two give the same text (every double in its shortest exact text).
 BOOST_AUTO_TEST_CASE(the_core_paper_scenario_is_the_paper_file) {
   const ScenarioFile file = paper_scenario_file();
   const ScenarioFile built{paper_scenario(), file.tuning, file.identification};

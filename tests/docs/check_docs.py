@@ -22,7 +22,7 @@ GUIDE = {"simulate": "simulate.md", "verify": "verify.md", "tune": "tune.md", "i
 
 def anchor(heading):
     """GitHub's anchor of a heading: lower case, punctuation dropped, spaces to hyphens."""
-    h = re.sub(r"[`*]", "", heading.strip().lower())  # intraword _ stays, as on GitHub
+    h = re.sub(r"[`*]", "", heading.strip().lower())  # '_' stays, as on GitHub (headings here use it only inside words)
     h = re.sub(r"[^\w\- ]", "", h)
     return h.replace(" ", "-")
 

@@ -2,11 +2,15 @@
 
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
 #include <system_error>
+
+#include "ilc/core/types.hpp"
 
 namespace ilc {
 
@@ -28,7 +32,10 @@ void rename_into_place(const std::string& tmp, const std::string& path) {
   }
 }
 
-void write_file_atomic(const std::string& path, const std::string& content) {
+namespace {
+
+// content in a temporary file beside path; returns its name.
+std::string write_temporary(const std::string& path, const std::string& content) {
   const std::string tmp = temporary_path_for(path);
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
@@ -40,7 +47,24 @@ void write_file_atomic(const std::string& path, const std::string& content) {
       throw std::runtime_error("cannot write " + path);
     }
   }
-  rename_into_place(tmp, path);
+  return tmp;
+}
+
+}  // namespace
+
+void write_file_atomic(const std::string& path, const std::string& content) {
+  rename_into_place(write_temporary(path, content), path);
+}
+
+void write_new_file_atomic(const std::string& path, const std::string& content) {
+  const std::string tmp = write_temporary(path, content);
+  // link() fails where rename() would replace: the check and the commit are one step
+  const int failed = link(tmp.c_str(), path.c_str());
+  const int err = errno;
+  std::error_code ec;
+  std::filesystem::remove(tmp, ec);
+  if (failed && err == EEXIST) throw InputError(path + ": exists; it is not written over");
+  if (failed) throw std::runtime_error("cannot write " + path + ": " + std::strerror(err));
 }
 
 }  // namespace ilc

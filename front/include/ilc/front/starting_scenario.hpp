@@ -17,15 +17,18 @@ namespace ilc {
 ///   limits), a quarter of the half-range (at most 0.5 rad or 0.05 m), its peak speed at most
 ///   half the joint's velocity limit; two sets, alternating, the second at most 0.6 times the
 ///   first at twice the frequency (the paper's iteration-varying references);
-/// - initial_state: q(0) within 0.025 rad (2.5 mm) of q_d(0), q'(0) within 0.025 of rest;
-/// - disturbance: 3% of |G_j| at q_d(0), at least 1% of the joint's effort limit (or 0.01);
-/// - controller: the paper's gains, thetabar and dbar twice the largest |theta_i| and bound;
+/// - initial_state: q(0) within 0.025 rad (2.5 mm) of the first set's q_d(0), q'(0) within 0.025
+///   of rest;
+/// - disturbance: 3% of |G_j| at initial_state.q.base, at least 1% of the joint's effort limit
+///   (or 0.01);
+/// - controller: the paper's gains; thetabar and dbar the smallest 1, 2 or 5 x 10^k at least twice
+///   the largest |theta_i| and disturbance bound;
 /// - tuning: the five tunable gains on log boxes around the paper's, 40 evaluations a gain,
 ///   2 training and 4 held-out draws.
 ///
 /// Throws InputError for a chain that cannot be read.
-/// \param urdf_file the URDF file, written to the scenario as given: absolute, or relative to the
-/// folder the scenario will be in
+/// \param urdf_file the URDF file, read from the working directory when relative, and written to
+/// the scenario as given
 /// \param base_link the link the chain starts from
 /// \param tip_link the link the chain ends at
 /// \param name names the scenario (its output folders)

@@ -28,7 +28,7 @@ void describe_identification(V&& v, I& s) {
   v.vector("q_max", s.q_max, Size::kPerJoint, Rule::kFinite, Need::kOptional,
            "rad, the upper joint limits; absent: as q_min, else 1.5");
   v.vector("dq_max", s.dq_max, Size::kPerJoint, Rule::kPositive, Need::kOptional,
-           "rad/s, the velocity limits; absent: a URDF arm's less 5%, else 3");
+           "rad/s, the velocity limits; absent: a URDF arm's velocity limits, else 3");
   v.integer("design_evals", s.design_evals, 1, 100000000L, Need::kOptional, "NLopt evaluations of the design");
   v.vector("kp", s.kp, Size::kPerJoint, Rule::kPositive, Need::kOptional,
            "the synthetic experiment's PD law, one per joint; absent: 400 for every joint");

@@ -13,6 +13,13 @@ namespace ilc {
 /// \param content all of its bytes
 void write_file_atomic(const std::string& path, const std::string& content);
 
+/// \brief Writes `content` to `path`, which must not exist: atomically, and never over a file
+/// that appears meanwhile (the commit is a hard link, which fails where a rename would replace).
+/// \param path the file to create
+/// \param content all of its bytes
+/// \throws InputError when `path` exists
+void write_new_file_atomic(const std::string& path, const std::string& content);
+
 /// \brief A temporary path next to `path` for a writer (such as gnuplot) that must create the file
 /// itself; commit with rename_into_place().
 /// \param path the file to be written

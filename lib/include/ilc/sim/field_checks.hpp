@@ -60,8 +60,9 @@ class FieldValidator {
   template <class I>
   void integer(const char* key, const I& x, long lo, long hi, fields::Need, const char*) const {
     const auto v = static_cast<long double>(x);  // I may be unsigned
-    if (v < lo || v > hi)
-      fail(prefix_ + key, static_cast<double>(x), "must be in " + std::to_string(lo) + ".." + std::to_string(hi));
+    if (v < lo || v > hi)  // the value as a whole number: a double would round 2^53 + 1
+      throw InputError("scenario: " + prefix_ + key + " = " + std::to_string(x) + ": must be in " +
+                       std::to_string(lo) + ".." + std::to_string(hi));
   }
   /// \brief A choice: one of its words.
   /// \tparam E the value's type

@@ -238,7 +238,7 @@ void describe_solver(V&& v, O& o) {
            "s, the step-size floor: a shorter step fails the run (the same on any machine); 0: none; "
            "must be < grid_step and <= max_step (when > 0)");
   v.integer("max_steps", o.max_steps, 1, 1000000000L, Need::kOptional,
-            "solver steps per grid interval's integration call; more fails the run");
+            "solver steps per iteration; more fails the run (with min_step, what decides a failure on any machine)");
   v.integer("max_order", o.max_order, 1, 5, Need::kOptional, "BDF order limit");
 }
 
