@@ -62,6 +62,9 @@ void print_result(const tuner::TuningSpec& t, const tuner::TuneResult& r) {
                 factor(*r.holdout_start, *r.holdout_best).c_str());
   if (r.start.status == Status::kFailed)
     std::printf("the scenario's own gains fail on the training draws: %s\n", r.start.reason.c_str());
+  if (r.start.status == Status::kInfeasible)
+    std::printf("the scenario's own gains break a limit on the training draws (the start is infeasible): %s\n",
+                r.start.reason.c_str());
   if (r.holdout_start && r.holdout_start->status == Status::kFailed)
     std::printf("the scenario's own gains fail on the held-out draws: %s\n", r.holdout_start->reason.c_str());
   for (const auto& c : r.checks)
@@ -80,6 +83,42 @@ void print_result(const tuner::TuningSpec& t, const tuner::TuneResult& r) {
     std::printf("the tuned gains %s on the held-out draws: %s\n",
                 r.holdout_best->status == tuner::CandidateResult::Status::kFailed ? "fail" : "break a limit",
                 r.holdout_best->reason.c_str());
+}
+
+// Where each tuned gain sits in its box, on the console: at or near a bound (within 2% of the
+// box's width, on its scale), or exactly at the box's centre, where DIRECT starts and which a
+// search that never moved the gain returns; and how many values of each the search tried.
+void print_placement(const tuner::TuningSpec& t, const tuner::TuneResult& r) {
+  std::string tried;
+  for (size_t i = 0; i < t.parameters.size(); ++i) {
+    const tuner::TunedParameter& p = t.parameters[i];
+    const double x = r.best_x[static_cast<Eigen::Index>(i)];
+    const auto scaled = [&](double v) { return p.log_scale ? std::log(v) : v; };
+    const double u = (scaled(x) - scaled(p.lower)) / (scaled(p.upper) - scaled(p.lower));
+    const char* where = u <= 1e-6 ? "at its lower bound" : u >= 1 - 1e-6 ? "at its upper bound"
+                        : u < 0.02 ? "near its lower bound" : u > 0.98 ? "near its upper bound" : nullptr;
+    if (where)
+      std::printf("%s ends %s (%g in [%g, %g]): the optimum may lie beyond; widen the box there to see\n",
+                  p.name.c_str(), where, x, p.lower, p.upper);
+    else if (std::abs(u - 0.5) < 1e-9)
+      std::printf("%s ends exactly at its box's centre (%g), where DIRECT-L starts: the search did not resolve it; its "
+                  "value is not a result (more evaluations, or fewer gains)\n", p.name.c_str(), x);
+    if (i < r.distinct_values.size())
+      tried += (tried.empty() ? "" : ", ") + p.name + " " + std::to_string(r.distinct_values[i]);
+  }
+  if (!tried.empty()) std::printf("distinct values tried (the start's among them): %s\n", tried.c_str());
+}
+
+// Before the search: a budget too small to resolve the gains. 20 evaluations a gain is this
+// tool's threshold: an even grid of N points in d gains has N^(1/d) values a gain.
+void warn_budget(const tuner::TuningSpec& t) {
+  const int d = static_cast<int>(t.parameters.size());
+  if (t.max_evals >= 20 * d) return;
+  std::fprintf(stderr, "ilc tune: warning: %d evaluations for %d gains: an even grid of that size has %.1f values a gain; "
+               "%s under 20 evaluations a gain leaves gains near where it started (the box's centre): give "
+               "--max-evals %d or more, or search fewer gains\n", t.max_evals, d, std::pow(t.max_evals, 1.0 / d),
+               t.algorithm.rfind("GN_DIRECT", 0) == 0 ? "DIRECT-L refines where it finds improvement, but" : "a search",
+               20 * d);
 }
 
 // 0 when the tuned gains meet every limit on the training and the held-out draws and the
@@ -103,6 +142,7 @@ int tune(const TuneOptions& o) {
   if (s.limits.torque.size() == 0)
     std::cerr << "ilc tune: warning: the scenario sets no limits.torque: nothing stops the search at "
                  "gains no actuator can follow\n";
+  warn_budget(f.tuning);
   TuneRunOptions to;
   to.out = o.out.empty() ? "results/" + s.name + "_tune_" + to_string(f.tuning.objective) : o.out;
   to.resume = o.resume;
@@ -125,6 +165,7 @@ int tune(const TuneOptions& o) {
     return 3;
   }
   print_result(f.tuning, r);
+  print_placement(f.tuning, r);
   std::printf("tuned scenario in %s\n",
               std::filesystem::absolute(std::filesystem::path(to.out) / "tuned.yaml").string().c_str());
   return exit_code(r);

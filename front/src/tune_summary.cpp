@@ -36,12 +36,13 @@ std::string tune_summary_json(const Scenario& s, const TuningSpec& t, const Tune
   const DrawSet &train = r.training, &hold = r.holdout;
   using json = nlohmann::json;
   auto num = [](double v) { return std::isfinite(v) ? json(v) : json(nullptr); };
-  json gains = json::object(), start = json::object(), at_bound = json::array();
+  json gains = json::object(), start = json::object(), at_bound = json::array(), distinct = json::object();
   for (size_t i = 0; i < t.parameters.size(); ++i) {
     const auto& p = t.parameters[i];
     const double b = r.best_x[static_cast<Eigen::Index>(i)];
     gains[p.name] = b;
     start[p.name] = r.start_x[static_cast<Eigen::Index>(i)];
+    if (i < r.distinct_values.size()) distinct[p.name] = r.distinct_values[i];
     if (std::abs(b - p.lower) <= 1e-6 * p.lower || std::abs(b - p.upper) <= 1e-6 * p.upper) at_bound.push_back(p.name);
   }
   json checks = json::array();
@@ -66,6 +67,7 @@ std::string tune_summary_json(const Scenario& s, const TuningSpec& t, const Tune
       {"best_gains", gains},
       {"start_gains", start},
       {"gains_at_a_bound", at_bound},
+      {"distinct_values_tried", distinct},
       {"feasible", r.feasible},
       {"training", {{"start", result_json(r.start)}, {"tuned", result_json(r.best)},
                     {"factor", num(r.start.objective / r.best.objective)}}},

@@ -8,6 +8,8 @@
 #include <cmath>
 
 #include "cli_harness.hpp"
+
+#include <set>
 #include "ilc/io/checksum.hpp"
 #include "ilc/io/csv.hpp"
 
@@ -178,6 +180,36 @@ BOOST_AUTO_TEST_CASE(a_run_killed_before_its_first_evaluation_starts_afresh) {
     }
 }
 
+// Budget honesty: a budget under 20 evaluations a gain is warned about before the search; the
+// console and summary.json say how many values of each gain the search tried, counted here
+// independently from history.csv; the progress counts the search's evaluations against
+// --max-evals (the start point apart); a gain left at its box's centre is named.
+BOOST_AUTO_TEST_CASE(the_console_says_how_far_the_budget_resolved_the_gains) {
+  TempDir d;
+  const std::string s = d.file("s.yaml", small_tune_yaml(8));
+  const Result r = run("tune " + s + kOptions + (d / "T"));
+  BOOST_REQUIRE_MESSAGE(r.code <= 1, r.output);
+  BOOST_TEST(contains(r.output, "warning: 8 evaluations for 5 gains"), r.output);
+  BOOST_TEST(contains(r.output, "give --max-evals 100 or more"), r.output);
+  BOOST_TEST(contains(r.output, "(start, search 0 of 8)"), r.output);
+  BOOST_TEST(!contains(r.output, " of 9)"), r.output);
+  const History h = read_history_csv(d / "T/history.csv");
+  const std::string summary = read(d / "T/summary.json");
+  std::string line = "distinct values tried (the start's among them): ";
+  for (const char* gain : {"mu", "gamma1", "gamma2", "alpha", "phi"}) {
+    std::set<std::string> values;
+    for (const auto& row : h.rows) {
+      const std::string& stage = row[h.col("stage")];
+      if (stage == "start" || stage == "global" || stage == "local") values.insert(row[h.col(gain)]);
+    }
+    line += std::string(gain == std::string("mu") ? "" : ", ") + gain + " " + std::to_string(values.size());
+    BOOST_TEST(contains(summary, "\"" + std::string(gain) + "\": " + std::to_string(values.size())), gain);
+  }
+  BOOST_TEST(contains(r.output, line), r.output);
+  // With 8 evaluations over 5 gains DIRECT-L never leaves some gains' centre (alpha's is 5).
+  BOOST_TEST(contains(r.output, "alpha ends exactly at its box's centre"), r.output);
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(p14_deterministic_verdicts)
@@ -231,6 +263,36 @@ BOOST_AUTO_TEST_CASE(a_wall_time_limit_stops_the_run_and_resume_reaches_the_same
   r = run("tune " + s + kOptions + (d / "cut") + " --resume");
   BOOST_TEST(r.code <= 1, r.output);
   BOOST_TEST(read(d / "cut/tuned.yaml") == read(d / "full/tuned.yaml"));
+}
+
+// Budget honesty: a budget under 20 evaluations a gain is warned about before the search; the
+// console and summary.json say how many values of each gain the search tried, counted here
+// independently from history.csv; the progress counts the search's evaluations against
+// --max-evals (the start point apart); a gain left at its box's centre is named.
+BOOST_AUTO_TEST_CASE(the_console_says_how_far_the_budget_resolved_the_gains) {
+  TempDir d;
+  const std::string s = d.file("s.yaml", small_tune_yaml(8));
+  const Result r = run("tune " + s + kOptions + (d / "T"));
+  BOOST_REQUIRE_MESSAGE(r.code <= 1, r.output);
+  BOOST_TEST(contains(r.output, "warning: 8 evaluations for 5 gains"), r.output);
+  BOOST_TEST(contains(r.output, "give --max-evals 100 or more"), r.output);
+  BOOST_TEST(contains(r.output, "(start, search 0 of 8)"), r.output);
+  BOOST_TEST(!contains(r.output, " of 9)"), r.output);
+  const History h = read_history_csv(d / "T/history.csv");
+  const std::string summary = read(d / "T/summary.json");
+  std::string line = "distinct values tried (the start's among them): ";
+  for (const char* gain : {"mu", "gamma1", "gamma2", "alpha", "phi"}) {
+    std::set<std::string> values;
+    for (const auto& row : h.rows) {
+      const std::string& stage = row[h.col("stage")];
+      if (stage == "start" || stage == "global" || stage == "local") values.insert(row[h.col(gain)]);
+    }
+    line += std::string(gain == std::string("mu") ? "" : ", ") + gain + " " + std::to_string(values.size());
+    BOOST_TEST(contains(summary, "\"" + std::string(gain) + "\": " + std::to_string(values.size())), gain);
+  }
+  BOOST_TEST(contains(r.output, line), r.output);
+  // With 8 evaluations over 5 gains DIRECT-L never leaves some gains' centre (alpha's is 5).
+  BOOST_TEST(contains(r.output, "alpha ends exactly at its box's centre"), r.output);
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <set>
 
 #include "ilc/core/interrupt.hpp"
 #include "ilc/io/csv.hpp"
@@ -135,12 +136,13 @@ class Evaluator {
       ++res_.search_evaluations;
       if (row.search_value < best_) best_ = row.search_value;
       res_.best_so_far.emplace_back(count_, best_);
+      count_tried(x);
     }
     if (observer_) {
       TuneProgress p;
       p.replayed = r < replay_.size();
-      p.search_evaluations = res_.search_evaluations;
-      p.search_budget = t_.max_evals + 1;
+      p.search_evaluations = std::max(0, res_.search_evaluations - 1);  // the start is not the search's
+      p.search_budget = t_.max_evals;
       p.best_search_value = best_;
       p.simulated = simulated_;
       p.simulated_seconds = sim_seconds_;
@@ -151,6 +153,16 @@ class Evaluator {
   }
 
  private:
+  // The distinct values of each gain the search has tried (how finely it resolved each).
+  void count_tried(const Vec& x) {
+    tried_.resize(static_cast<size_t>(x.size()));
+    res_.distinct_values.resize(tried_.size());
+    for (size_t i = 0; i < tried_.size(); ++i) {
+      tried_[i].insert(x[static_cast<Eigen::Index>(i)]);
+      res_.distinct_values[i] = static_cast<int>(tried_[i].size());
+    }
+  }
+
   const Scenario& s_;
   const TuningSpec& t_;
   const TuneOptions& o_;
@@ -158,6 +170,7 @@ class Evaluator {
   TuneObserver* observer_;
   TuneResult& res_;
   Clock::time_point start_;
+  std::vector<std::set<double>> tried_;
   std::map<std::string, std::pair<int, CandidateResult>> memo_;  // key -> (first evaluation, result)
   int count_ = 0, simulated_ = 0;
   double sim_seconds_ = 0.0, best_ = HUGE_VAL;

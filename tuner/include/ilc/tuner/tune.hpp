@@ -75,6 +75,7 @@ struct TuneResult {
   std::optional<CandidateResult> holdout_start, holdout_best;
   ///@}
   std::vector<std::pair<int, double>> best_so_far;  ///< (evaluation, best search value) of the search
+  std::vector<int> distinct_values;   ///< per searched gain, the distinct values the start and the search tried
   ///@{
   DrawSet training, holdout;          ///< the draws of the search and of the held-out comparison
   ///@}
@@ -92,8 +93,8 @@ struct TimeLimitReached : std::runtime_error {
 /// \brief Where a run stands after an evaluation, for a progress line.
 struct TuneProgress {
   bool replayed = false;        ///< the evaluation came from the replay, not simulated now
-  int search_evaluations = 0;   ///< of the stages start, global and local, so far
-  int search_budget = 0;        ///< tuning.max_evals + 1 (the start point)
+  int search_evaluations = 0;   ///< of the stages global and local, so far (the start is not counted)
+  int search_budget = 0;        ///< tuning.max_evals
   double best_search_value = HUGE_VAL;  ///< >= kInfeasibleSearchBase: none feasible yet
   int simulated = 0;            ///< evaluations simulated in this invocation
   double simulated_seconds = 0.0;  ///< their wall time
