@@ -107,13 +107,12 @@ class FolderObserver : public TuneObserver {
     if (!tty && el - last_line_ < 5.0 && row.stage == last_stage_) return;
     last_line_ = el;
     last_stage_ = row.stage;
-    const int left = std::max(0, p.search_budget - p.search_evaluations);
     const double per = p.simulated > 0 ? p.simulated_seconds / p.simulated : 0.0;
     const std::string best =
         p.best_search_value < kInfeasibleSearchBase ? short_num(std::pow(10.0, p.best_search_value)) : "none feasible yet";
     std::fprintf(stderr, "%silc tune: evaluation %d (%s, search %d of %d), best %s, elapsed %.0f s, remaining ~%.0f s%s",
                  tty ? "\r" : "", row.eval, row.stage.c_str(), p.search_evaluations, p.search_budget, best.c_str(), el,
-                 left * per, tty ? "   " : "\n");
+                 p.remaining_evaluations * per, tty ? "   " : "\n");
     std::fflush(stderr);
   }
 

@@ -121,6 +121,7 @@ class Evaluator {
         ++simulated_;
         sim_seconds_ += result.wall_seconds;
       }
+      count_done(set);
       memo_.emplace(key, std::make_pair(count_, result));
     }
     row.search_value = opt::penalized(as_search(s_, result), kInfeasibleSearchBase);
@@ -143,6 +144,7 @@ class Evaluator {
       p.replayed = r < replay_.size();
       p.search_evaluations = std::max(0, res_.search_evaluations - 1);  // the start is not the search's
       p.search_budget = t_.max_evals;
+      p.remaining_evaluations = std::max(0, t_.max_evals - p.search_evaluations) + polish_left_ + after_left_;
       p.best_search_value = best_;
       p.simulated = simulated_;
       p.simulated_seconds = sim_seconds_;
@@ -152,7 +154,18 @@ class Evaluator {
     return result;
   }
 
+ // A polish of `budget` evaluations begins (a tolerance check moved the objective).
+  void polish(int budget) { polish_left_ = budget; }
+
  private:
+  // What is left after the search, in training evaluations: the tolerance check's tighter run,
+  // the start at the final tolerance, and the two held-out runs (holdout / training draws each).
+  void count_done(const DrawSet& set) {
+    if (stage == "polish") polish_left_ = std::max(0, polish_left_ - 1);
+    if (stage == "check" || stage == "final" || stage.rfind("holdout", 0) == 0)
+      after_left_ = std::max(0.0, after_left_ - static_cast<double>(set.count) / t_.draws);
+  }
+
   // The distinct values of each gain the search has tried (how finely it resolved each).
   void count_tried(const Vec& x) {
     tried_.resize(static_cast<size_t>(x.size()));
@@ -171,6 +184,8 @@ class Evaluator {
   TuneResult& res_;
   Clock::time_point start_;
   std::vector<std::set<double>> tried_;
+  int polish_left_ = 0;
+  double after_left_ = 2.0 + 2.0 * t_.holdout_draws / t_.draws;
   std::map<std::string, std::pair<int, CandidateResult>> memo_;  // key -> (first evaluation, result)
   int count_ = 0, simulated_ = 0;
   double sim_seconds_ = 0.0, best_ = HUGE_VAL;
@@ -344,6 +359,7 @@ TuneResult tune(const Scenario& s_in, const TuningSpec& t, const TuneOptions& o,
     cur = tight;
     eval.stage = "polish";
     const int budget = std::max(10, static_cast<int>(std::lround(t.max_evals * t.local_fraction / 2)));
+    eval.polish(budget);
     best = search(local_algorithm(t.algorithm), budget, best.x);  // starts at best.x: never worse
   }
 

@@ -95,6 +95,9 @@ struct TuneProgress {
   bool replayed = false;        ///< the evaluation came from the replay, not simulated now
   int search_evaluations = 0;   ///< of the stages global and local, so far (the start is not counted)
   int search_budget = 0;        ///< tuning.max_evals
+  /// Evaluations still to come, in training evaluations: the search's, a polish's once it begins,
+  /// the tolerance check's, the final and the held-out runs (a held-out run counts holdout / training draws).
+  double remaining_evaluations = 0.0;
   double best_search_value = HUGE_VAL;  ///< >= kInfeasibleSearchBase: none feasible yet
   int simulated = 0;            ///< evaluations simulated in this invocation
   double simulated_seconds = 0.0;  ///< their wall time
