@@ -153,7 +153,7 @@ CLI::App* add_tune(CLI::App& app, TuneOptions& o) {
       "scenario) with NLopt, minimising the final-iteration error of the error-tracking scheme over\n"
       "common random draws under the scenario's limits; re-check the best point at a tolerance ten\n"
       "times tighter; compare it with the scenario's gains on held-out draws. Writes history.csv (as\n"
-      "it goes), tuned.yaml, summary.json, convergence.png and tuned_simulation/. Exit codes: 0 tuned\n"
+      "it goes), tuned.yaml, summary.json, convergence.png, compare.png and tuned_simulation/. Exit codes: 0 tuned\n"
       "gains within every limit, 1 no evaluated point meets the limits or the tuned gains fail or break\n"
       "a limit on a held-out draw (the reason is printed), 2 bad input, 3 could not complete.");
   add_scenario(t, o.scenario, "Scenario YAML file with a tuning section (default: the embedded paper scenario)");
@@ -182,7 +182,7 @@ CLI::App* add_tune(CLI::App& app, TuneOptions& o) {
   t->add_flag("--resume", o.resume,
               "Continue an interrupted run in --out: its history.csv evaluations are reused, and the result is\n"
               "the one the uninterrupted run would have reached (not with a wall-time limit, tuning.max_seconds)");
-  t->add_flag("!--no-plots", o.plots, "Do not make convergence.png and tuned_simulation/ (gnuplot is then not needed)");
+  t->add_flag("!--no-plots", o.plots, "Do not make convergence.png, compare.png and tuned_simulation/ (gnuplot is then not needed)");
   return t;
 }
 

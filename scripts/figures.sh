@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Remakes the figures that README.md and docs/ show, from the code in this tree:
 #   bash scripts/figures.sh [all]             # both figures below
-#   bash scripts/figures.sh puma560_tuning    # docs/puma560_tuning.png: ilc simulate and ilc tune on the
-#                                             #   PUMA 560 (7 to 16 min on 2 cores), then examples/puma560/compare.gp
+#   bash scripts/figures.sh puma560_tuning    # docs/puma560_tuning.png: ilc tune on the     
+#                                             #   PUMA 560 (7 to 16 min on 2 cores), whose compare.png it is
 #   bash scripts/figures.sh verify_report     # docs/verify_report.png: ilc verify --draws 8 on the paper
 #                                             #   scenario, a headless Chromium screenshot of its report.html
 # On a fresh Debian bookworm machine (as root) it installs the missing packages and builds
@@ -14,7 +14,7 @@ job="${1:-all}"
 case "$job" in all | puma560_tuning | verify_report) ;;
   *) echo "usage: $0 [all|puma560_tuning|verify_report]" >&2; exit 2 ;; esac
 
-packages=(gnuplot-nox fonts-dejavu-core)  # compare.gp's pngcairo and report.html's SVG plots, the fonts of both
+packages=(gnuplot-nox fonts-dejavu-core)  # ilc's PNG and SVG plots, and their fonts
 if [ "$job" != puma560_tuning ]; then packages+=(chromium-headless-shell); fi  # the report.html screenshot
 if [ ! -x build/app/ilc ]; then  # what scripts/bootstrap.sh installs to build the toolkit
   packages+=(g++ make cmake ninja-build libeigen3-dev libsundials-dev libyaml-cpp-dev libcli11-dev
@@ -75,16 +75,13 @@ finish() {  # finish FIGURE START: move the temporary file into place and report
 puma560_tuning() {
   local fig=docs/puma560_tuning.png start=$SECONDS
   echo "== $fig (docs/guide/tune-a-new-arm.md)"
-  # The paper's gains on the first held-out draw (run.seed + tuning.draws), then the tuning,
-  # whose tuned_simulation/ is the tuned gains on that draw; both of the error-tracking scheme.
-  run nice -n 10 "$ilc" simulate examples/puma560/scenario.yaml --seed 20190314 --scheme error-tracking \
-    --out "$scratch/puma560"
+  # The tuning writes compare.png: the paper's gains against the tuned ones on the first
+  # held-out draw, both of the error-tracking scheme.
   # ilc tune refuses to replace an earlier tuning (it offers --resume): start afresh from this code.
   run rm -rf "$scratch/puma560_tune"
   run nice -n 10 "$ilc" tune examples/puma560/scenario.yaml --out "$scratch/puma560_tune"
   tmp=$(temp_beside "$fig")
-  run gnuplot -e "start='$scratch/puma560/iterations.csv'; tuned='$scratch/puma560_tune/tuned_simulation/iterations.csv'; out='$tmp'" \
-    examples/puma560/compare.gp
+  run cp "$scratch/puma560_tune/compare.png" "$tmp"
   finish "$fig" "$start"
 }
 

@@ -142,12 +142,40 @@ std::vector<std::string> parameter_names(const TuningSpec& spec) {
 }
 
 // The tuned gains' own run (first held-out draw), as `ilc simulate tuned.yaml` writes it.
-void tuned_simulation(const fs::path& dir, const TuneResult& res, const std::string& command_line) {
+// compare.png: J_k and the worst joint's max|q~| on [t_h, T] per iteration, the start's gains
+// against the tuned ones on the same draw (any number of joints). `start` may be empty (failed).
+void compare_plot(const fs::path& png, const std::vector<IterationRecord>& start, const std::vector<IterationRecord>& tuned) {
+  const auto table = [](const std::vector<IterationRecord>& records) {
+    std::string t;
+    for (const IterationRecord& r : records)
+      t += std::to_string(r.k) + " " + short_num(r.J) + " " + short_num(r.max_abs_q_err.maxCoeff()) + "\n";
+    return t.empty() ? std::string("0 NaN NaN\n") : t;  // a failed start: an empty line
+  };
+  gnuplot_png(png.string(),
+              "set multiplot layout 1,2\nset logscale y\nset format y '10^{%L}'\nset grid\nset xlabel 'iteration k'\n"
+              "set key top right\nset title 'J_k = max_t |s_{phi,k}(t)|'\nset ylabel 'J_k'\n"
+              "plot @start@ u 1:2 w lp pt 7 t 'start gains', @tuned@ u 1:2 w lp pt 5 t 'tuned'\n"
+              "set title 'worst joint: max_j max_{[t_h, T]} |q_j - q_{d,j}|'\nset ylabel 'rad'\n"
+              "plot @start@ u 1:3 w lp pt 7 t 'start gains', @tuned@ u 1:3 w lp pt 5 t 'tuned'\nunset multiplot\n",
+              {{"start", table(start)}, {"tuned", table(tuned)}}, 1100, 420);
+}
+
+void tuned_simulation(const fs::path& dir, const Scenario& input, const TuneResult& res,
+                      const std::string& command_line) {
   Scenario sim = res.tuned;
   sim.store = {sim.iterations - 1};
   StagedOutput staged((dir / "tuned_simulation").string(), "simulate", command_line);
   try {
     const RunResult run = run_scheme(sim, Scheme::kErrorTracking, scenario_draws(sim));
+    Scenario start = sim;  // the same draw and tolerance, the scenario's own gains
+    start.controller = input.controller;
+    std::vector<IterationRecord> start_records;
+    try {
+      start_records = run_scheme(start, Scheme::kErrorTracking, scenario_draws(start)).records;
+    } catch (const SolverError& e) {
+      std::fprintf(stderr, "ilc tune: compare.png shows the tuned gains alone: the start's run failed: %s\n", e.what());
+    }
+    compare_plot(dir / "compare.png", start_records, run.records);
     RunInfo info;
     info.scenario_source = (dir / "tuned.yaml").string();
     info.draws_source = "seed";
@@ -204,14 +232,14 @@ TuneResult tune_in_folder(const ScenarioFile& f, const TuneRunOptions& o) {
   if (o.progress) std::fprintf(stderr, "\n");
 
   const std::vector<std::string> outputs{"history.csv", "tuned.yaml", "summary.json", "convergence.png",
-                                         "tuned_simulation/"};
+                                         "compare.png", "tuned_simulation/"};
   write_manifest(out, "tune", outputs);  // being rewritten: a kill now leaves the folder resumable
   write_file_atomic((dir / "tuned.yaml").string(),
                     scenario_to_yaml({res.tuned, f.tuning, f.identification}, tuned_yaml_comment(s, f.tuning, res)));
   write_file_atomic((dir / "summary.json").string(), tune_summary_json(s, f.tuning, res, o.command_line));
   if (o.plots && gnuplot_available()) {
     tune_convergence_plot((dir / "convergence.png").string(), res, to_string(f.tuning.objective));
-    tuned_simulation(dir, res, o.command_line);
+    tuned_simulation(dir, s, res, o.command_line);
   }
   write_manifest(out, "tune", {"history.csv"});
   return res;

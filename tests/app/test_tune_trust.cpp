@@ -210,6 +210,17 @@ BOOST_AUTO_TEST_CASE(the_console_says_how_far_the_budget_resolved_the_gains) {
   BOOST_TEST(contains(r.output, "alpha ends exactly at its box's centre"), r.output);
 }
 
+// With plots, tune writes compare.png (start against tuned on the first held-out draw) for any
+// arm, and lists it in the folder's manifest.
+BOOST_AUTO_TEST_CASE(tune_writes_its_comparison_figure) {
+  TempDir d;
+  const std::string s = d.file("s.yaml", small_tune_yaml(4));
+  const Result r = run("tune " + s + " --threads 1 --out " + (d / "T"));
+  BOOST_REQUIRE_MESSAGE(r.code <= 1, r.output);
+  BOOST_TEST(read(d / "T/compare.png").substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
+  BOOST_TEST(contains(read(d / "T/ilc-manifest.json"), "\"compare.png\""));
+}
+
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(p14_deterministic_verdicts)
@@ -293,6 +304,17 @@ BOOST_AUTO_TEST_CASE(the_console_says_how_far_the_budget_resolved_the_gains) {
   BOOST_TEST(contains(r.output, line), r.output);
   // With 8 evaluations over 5 gains DIRECT-L never leaves some gains' centre (alpha's is 5).
   BOOST_TEST(contains(r.output, "alpha ends exactly at its box's centre"), r.output);
+}
+
+// With plots, tune writes compare.png (start against tuned on the first held-out draw) for any
+// arm, and lists it in the folder's manifest.
+BOOST_AUTO_TEST_CASE(tune_writes_its_comparison_figure) {
+  TempDir d;
+  const std::string s = d.file("s.yaml", small_tune_yaml(4));
+  const Result r = run("tune " + s + " --threads 1 --out " + (d / "T"));
+  BOOST_REQUIRE_MESSAGE(r.code <= 1, r.output);
+  BOOST_TEST(read(d / "T/compare.png").substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
+  BOOST_TEST(contains(read(d / "T/ilc-manifest.json"), "\"compare.png\""));
 }
 
 BOOST_AUTO_TEST_SUITE_END()
