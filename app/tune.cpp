@@ -89,6 +89,7 @@ void print_result(const tuner::TuningSpec& t, const tuner::TuneResult& r) {
 // box's width, on its scale), or exactly at the box's centre, where DIRECT starts and which a
 // search that never moved the gain returns; and how many values of each the search tried.
 void print_placement(const tuner::TuningSpec& t, const tuner::TuneResult& r) {
+  const bool direct = t.algorithm.rfind("GN_DIRECT", 0) == 0;  // which samples the centre first
   std::string tried;
   for (size_t i = 0; i < t.parameters.size(); ++i) {
     const tuner::TunedParameter& p = t.parameters[i];
@@ -100,7 +101,7 @@ void print_placement(const tuner::TuningSpec& t, const tuner::TuneResult& r) {
     if (where)
       std::printf("%s ends %s (%g in [%g, %g]): the optimum may lie beyond; widen the box there to see\n",
                   p.name.c_str(), where, x, p.lower, p.upper);
-    else if (std::abs(u - 0.5) < 1e-9)
+    else if (direct && std::abs(u - 0.5) < 1e-9)
       std::printf("%s ends exactly at its box's centre (%g), where DIRECT-L starts: the search did not resolve it; its "
                   "value is not a result (more evaluations, or fewer gains)\n", p.name.c_str(), x);
     if (i < r.distinct_values.size())
@@ -114,11 +115,12 @@ void print_placement(const tuner::TuningSpec& t, const tuner::TuneResult& r) {
 void warn_budget(const tuner::TuningSpec& t) {
   const int d = static_cast<int>(t.parameters.size());
   if (t.max_evals >= 20 * d) return;
+  const bool direct = t.algorithm.rfind("GN_DIRECT", 0) == 0;
   std::fprintf(stderr, "ilc tune: warning: %d evaluations for %d gains: an even grid of that size has %.1f values a gain; "
-               "%s under 20 evaluations a gain leaves gains near where it started (the box's centre): give "
-               "--max-evals %d or more, or search fewer gains\n", t.max_evals, d, std::pow(t.max_evals, 1.0 / d),
-               t.algorithm.rfind("GN_DIRECT", 0) == 0 ? "DIRECT-L refines where it finds improvement, but" : "a search",
-               20 * d);
+               "%s under 20 evaluations a gain leaves gains near where it started (%s): give --max-evals %d or more, "
+               "or search fewer gains\n", t.max_evals, d, std::pow(t.max_evals, 1.0 / d),
+               direct ? "DIRECT-L refines where it finds improvement, but" : "a search",
+               direct ? "the box's centre" : "the scenario's gains", 20 * d);
 }
 
 // 0 when the tuned gains meet every limit on the training and the held-out draws and the

@@ -154,7 +154,7 @@ class Evaluator {
     return result;
   }
 
- // A polish of `budget` evaluations begins (a tolerance check moved the objective).
+  // A polish of `budget` evaluations begins (a tolerance check moved the objective).
   void polish(int budget) { polish_left_ = budget; }
 
  private:
