@@ -44,7 +44,7 @@ int main(int argc, char** argv) {
       std::vector<double> t;
       for (int r = 0; r < R; ++r) {
         const auto a = std::chrono::steady_clock::now();
-        const tuner::CandidateResult c = tuner::evaluate_candidate(s, spec, set, threads);
+        const tuner::CandidateResult c = tuner::evaluate_candidate(s, spec, set, threads, false);
         t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count());
         if (c.status == tuner::CandidateResult::Status::kFailed) {
           std::fprintf(stderr, "bench_tune: %s failed: %s\n", name.c_str(), c.reason.c_str());

@@ -112,8 +112,8 @@ int main() {
   // tuner: one candidate on two draws.
   before = arm->calls;
   const ilc::tuner::DrawSet draws{built_in.seed, 2, true};
-  same("tuner candidate objective", ilc::tuner::evaluate_candidate(built_in, paper.tuning, draws, 1).objective,
-       ilc::tuner::evaluate_candidate(custom, paper.tuning, draws, 1).objective);
+  same("tuner candidate objective", ilc::tuner::evaluate_candidate(built_in, paper.tuning, draws, 1, false).objective,
+       ilc::tuner::evaluate_candidate(custom, paper.tuning, draws, 1, false).objective);
 
   used("tuner", *arm, before);
 

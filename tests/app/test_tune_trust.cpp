@@ -10,6 +10,8 @@
 #include "cli_harness.hpp"
 
 #include <set>
+
+#include <nlohmann/json.hpp>
 #include "ilc/io/checksum.hpp"
 #include "ilc/io/csv.hpp"
 
@@ -180,47 +182,6 @@ BOOST_AUTO_TEST_CASE(a_run_killed_before_its_first_evaluation_starts_afresh) {
     }
 }
 
-// Budget honesty: a budget under 20 evaluations a gain is warned about before the search; the
-// console and summary.json say how many values of each gain the search tried, counted here
-// independently from history.csv; the progress counts the search's evaluations against
-// --max-evals (the start point apart); a gain left at its box's centre is named.
-BOOST_AUTO_TEST_CASE(the_console_says_how_far_the_budget_resolved_the_gains) {
-  TempDir d;
-  const std::string s = d.file("s.yaml", small_tune_yaml(8));
-  const Result r = run("tune " + s + kOptions + (d / "T"));
-  BOOST_REQUIRE_MESSAGE(r.code <= 1, r.output);
-  BOOST_TEST(contains(r.output, "warning: 8 evaluations for 5 gains"), r.output);
-  BOOST_TEST(contains(r.output, "give --max-evals 100 or more"), r.output);
-  BOOST_TEST(contains(r.output, "(start, search 0 of 8)"), r.output);
-  BOOST_TEST(!contains(r.output, " of 9)"), r.output);
-  const History h = read_history_csv(d / "T/history.csv");
-  const std::string summary = read(d / "T/summary.json");
-  std::string line = "distinct values tried (the start's among them): ";
-  for (const char* gain : {"mu", "gamma1", "gamma2", "alpha", "phi"}) {
-    std::set<std::string> values;
-    for (const auto& row : h.rows) {
-      const std::string& stage = row[h.col("stage")];
-      if (stage == "start" || stage == "global" || stage == "local") values.insert(row[h.col(gain)]);
-    }
-    line += std::string(gain == std::string("mu") ? "" : ", ") + gain + " " + std::to_string(values.size());
-    BOOST_TEST(contains(summary, "\"" + std::string(gain) + "\": " + std::to_string(values.size())), gain);
-  }
-  BOOST_TEST(contains(r.output, line), r.output);
-  // With 8 evaluations over 5 gains DIRECT-L never leaves some gains' centre (alpha's is 5).
-  BOOST_TEST(contains(r.output, "alpha ends exactly at its box's centre"), r.output);
-}
-
-// With plots, tune writes compare.png (start against tuned on the first held-out draw) for any
-// arm, and lists it in the folder's manifest.
-BOOST_AUTO_TEST_CASE(tune_writes_its_comparison_figure) {
-  TempDir d;
-  const std::string s = d.file("s.yaml", small_tune_yaml(4));
-  const Result r = run("tune " + s + " --threads 1 --out " + (d / "T"));
-  BOOST_REQUIRE_MESSAGE(r.code <= 1, r.output);
-  BOOST_TEST(read(d / "T/compare.png").substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
-  BOOST_TEST(contains(read(d / "T/ilc-manifest.json"), "\"compare.png\""));
-}
-
 BOOST_AUTO_TEST_SUITE_END()
 
 BOOST_AUTO_TEST_SUITE(p14_deterministic_verdicts)
@@ -315,6 +276,35 @@ BOOST_AUTO_TEST_CASE(tune_writes_its_comparison_figure) {
   BOOST_REQUIRE_MESSAGE(r.code <= 1, r.output);
   BOOST_TEST(read(d / "T/compare.png").substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
   BOOST_TEST(contains(read(d / "T/ilc-manifest.json"), "\"compare.png\""));
+}
+
+// The held-out figures of summary.json are what `ilc simulate tuned.yaml` gives on those seeds,
+// bit for bit: the tracking objective (worst joint's max|q~| on [t_h, T] at the last iteration),
+// draw by draw, from iterations.csv's shortest exact text.
+BOOST_AUTO_TEST_CASE(simulate_reproduces_the_held_out_figures_exactly) {
+  TempDir d;
+  const std::string s = d.file("s.yaml", small_tune_yaml(4));
+  const Result r = run("tune " + s + kOptions + (d / "T"));
+  BOOST_REQUIRE_MESSAGE(r.code <= 1, r.output);
+  const auto summary = nlohmann::json::parse(read(d / "T/summary.json"));
+  const auto per_draw = summary["holdout"]["tuned"]["per_draw"];
+  const std::uint64_t first = summary["holdout_draws"]["first_seed"];
+  BOOST_REQUIRE_EQUAL(per_draw.size(), 2u);
+  for (size_t i = 0; i < per_draw.size(); ++i) {
+    const std::string out = d / ("sim" + std::to_string(i));
+    const Result sim = run("simulate " + (d / "T/tuned.yaml") + " --scheme error-tracking --no-plots --seed " +
+                           std::to_string(first + i) + " --out " + out);
+    BOOST_REQUIRE_MESSAGE(sim.code == 0, sim.output);
+    std::istringstream rows(read(out + "/iterations.csv"));
+    std::string header, line, last;
+    std::getline(rows, header);
+    while (std::getline(rows, line)) last = line;
+    const std::vector<std::string> h = split(header), v = split(last);
+    double worst = 0;
+    for (size_t c = 0; c < h.size(); ++c)
+      if (h[c].rfind("max_abs_q_err_", 0) == 0) worst = std::max(worst, std::stod(v[c]));
+    BOOST_TEST(worst == per_draw[i].get<double>(), "held-out draw " << i);
+  }
 }
 
 BOOST_AUTO_TEST_SUITE_END()

@@ -262,9 +262,9 @@ BOOST_AUTO_TEST_CASE(candidates_are_deterministic_and_thread_independent) {
   Scenario& s = f.scenario;
   f.tuning.draws = 3;
   const DrawSet set{s.seed, 3, true};
-  const CandidateResult one = evaluate_candidate(s, f.tuning, set, 1);
-  const CandidateResult two = evaluate_candidate(s, f.tuning, set, 2);
-  const CandidateResult again = evaluate_candidate(s, f.tuning, set, 2);
+  const CandidateResult one = evaluate_candidate(s, f.tuning, set, 1, false);
+  const CandidateResult two = evaluate_candidate(s, f.tuning, set, 2, false);
+  const CandidateResult again = evaluate_candidate(s, f.tuning, set, 2, false);
   BOOST_TEST(to_string(one.status) == "ok");
   BOOST_TEST(one.per_draw.size() == 3u);
   BOOST_TEST(one.objective == two.objective);
@@ -276,7 +276,7 @@ BOOST_AUTO_TEST_CASE(candidates_are_deterministic_and_thread_independent) {
   BOOST_TEST(one.per_draw[0] != one.per_draw[1]);  // different draws, different errors
   // Over a limit: infeasible, with the limit and the amount named.
   s.limits.torque = one.peak_torque * 0.9;
-  const CandidateResult over = evaluate_candidate(s, f.tuning, set, 2);
+  const CandidateResult over = evaluate_candidate(s, f.tuning, set, 2, false);
   BOOST_TEST(to_string(over.status) == "infeasible");
   BOOST_TEST(over.reason.find("torque_1 by 11.1") != std::string::npos, over.reason);
   BOOST_TEST(constraints(s.limits, over)[0] > 0);
@@ -290,7 +290,7 @@ BOOST_AUTO_TEST_CASE(failed_candidates_are_recorded_and_skipped) {
   const DrawSet set{s.seed, 1, true};
   Scenario starved = s;
   starved.solver.max_steps = 50;
-  const CandidateResult f = evaluate_candidate(starved, file.tuning, set, 1);
+  const CandidateResult f = evaluate_candidate(starved, file.tuning, set, 1, false);
   BOOST_TEST(to_string(f.status) == "failed");
   BOOST_TEST(f.reason.find("solver.max_steps = 50") != std::string::npos, f.reason);
 

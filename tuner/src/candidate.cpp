@@ -26,14 +26,16 @@ struct DrawOutcome {
   Vec peak, rate, rms;
 };
 
-DrawOutcome run_draw(const Scenario& s, const TuningSpec& t, const Draws& draws) {
+DrawOutcome run_draw(const Scenario& s, const TuningSpec& t, const Draws& draws, bool quadratures) {
   DrawOutcome out;
   const int n = s.dof();
   out.peak.setZero(n);
   out.rate.setZero(n);
   out.rms.setZero(n);
   RunOptions ro;
-  ro.quadratures = false;  // the metrics only: about a quarter faster (bench_paper)
+  // Without them about a quarter faster (bench_paper), but CVODES's steps then differ from
+  // ilc simulate's (its error test covers the quadratures), and the metrics slightly.
+  ro.quadratures = quadratures;
   try {
     SchemeRunner runner(s, Scheme::kErrorTracking, ro);
     IterationRecord rec;
@@ -138,7 +140,8 @@ namespace {
 
 // Every draw of the set, on up to threads threads (0: one per core), in draw order; rethrows the
 // first exception a draw threw, after a stop asked for.
-std::vector<DrawOutcome> run_draws(const Scenario& s, const TuningSpec& t, const DrawSet& set, int threads) {
+std::vector<DrawOutcome> run_draws(const Scenario& s, const TuningSpec& t, const DrawSet& set, int threads,
+                                   bool quadratures) {
   std::vector<DrawOutcome> out(static_cast<size_t>(set.count));
   parallel_for(static_cast<size_t>(set.count), threads, [&](size_t i) {
     const int d = static_cast<int>(i);
@@ -148,7 +151,7 @@ std::vector<DrawOutcome> run_draws(const Scenario& s, const TuningSpec& t, const
       sd.draws.clear();  // explicit draws and shapes belong to the scenario's own draw
       sd.disturbance_shapes.clear();
     }
-    out[i] = run_draw(sd, t, scenario_draws(sd));
+    out[i] = run_draw(sd, t, scenario_draws(sd), quadratures);
   });
   return out;
 }
@@ -194,9 +197,10 @@ CandidateResult combine(const Scenario& s, const TuningSpec& t, const DrawSet& s
 
 }  // namespace
 
-CandidateResult evaluate_candidate(const Scenario& s, const TuningSpec& t, const DrawSet& set, int threads) {
+CandidateResult evaluate_candidate(const Scenario& s, const TuningSpec& t, const DrawSet& set, int threads,
+                                   bool as_simulate) {
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<DrawOutcome> out = run_draws(s, t, set, threads);
+  const std::vector<DrawOutcome> out = run_draws(s, t, set, threads, as_simulate);
   CandidateResult r = combine(s, t, set, out);
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return r;

@@ -58,6 +58,10 @@ bool same_figures(const CandidateResult& a, const CandidateResult& b) {
   return same;
 }
 
+// The stages whose figures summary.json reports run as ilc simulate does (with the quadratures),
+// so that `ilc simulate tuned.yaml` reproduces them bit for bit; the search runs without.
+bool reported(const std::string& stage) { return stage == "final" || stage.rfind("holdout", 0) == 0; }
+
 bool is_repeat(const HistoryRow& h) { return h.result.reason.rfind("repeat of evaluation ", 0) == 0; }
 
 // Every evaluation of the run goes through here, numbered: replayed from history.csv on
@@ -79,7 +83,8 @@ class Evaluator {
     row.atol = sc.solver.atol;
     row.x = x;
     std::string key = num_text(row.rtol) + "," + num_text(row.atol) + "," + std::to_string(set.first_seed) +
-                      "," + std::to_string(set.count) + (set.scenario_draws_first ? "s" : "h");
+                      "," + std::to_string(set.count) + (set.scenario_draws_first ? "s" : "h") +
+                      (reported(stage) ? "q" : "");  // with the quadratures: another result
     for (Eigen::Index i = 0; i < x.size(); ++i) key += "," + num_text(x[i]);
     const size_t r = static_cast<size_t>(count_ - 1);
     const auto seen = memo_.find(key);
@@ -115,7 +120,7 @@ class Evaluator {
                                  std::to_string(count_ - 1) + " evaluations (" + std::to_string(simulated_) +
                                  " simulated in this invocation)");
       }
-      result = r < replay_.size() ? replay_[r].result : evaluate_candidate(sc, t_, set, o_.threads);
+      result = r < replay_.size() ? replay_[r].result : evaluate_candidate(sc, t_, set, o_.threads, reported(stage));
       row.result = result;
       if (r >= replay_.size()) {
         ++simulated_;
@@ -230,7 +235,7 @@ void recheck_history(const Scenario& s, const TuningSpec& t, const std::vector<H
     if (observer) observer->rechecking(*pick, pick == best ? "the best so far" : pick == last ? "the last" : pick->stage);
     const bool held_out = pick->stage.rfind("holdout", 0) == 0;
     const Scenario c = with_tolerance(with_gains(s, t, pick->x), pick->rtol, pick->atol);
-    const CandidateResult now = evaluate_candidate(c, t, held_out ? hold : train, o.threads);
+    const CandidateResult now = evaluate_candidate(c, t, held_out ? hold : train, o.threads, reported(pick->stage));
     const CandidateResult& was = pick->result;
     if (!same_figures(now, was))
       throw InputError("--resume: history.csv evaluation " + std::to_string(pick->eval) + " (" + pick->stage +

@@ -96,7 +96,11 @@ struct DrawSet {
 /// \param t the tuning spec (objective, aggregate)
 /// \param draws the draws
 /// \param threads in parallel on this many threads (0: all cores)
+/// \param as_simulate with the Lyapunov quadratures, as `ilc simulate` and `ilc verify` run, so
+/// that the figures are theirs bit for bit; false: without, about a quarter faster, the metrics
+/// differing slightly (CVODES's error test covers the quadratures, so its steps differ)
 /// \return the candidate's score and limits
-CandidateResult evaluate_candidate(const Scenario& s, const TuningSpec& t, const DrawSet& draws, int threads);
+CandidateResult evaluate_candidate(const Scenario& s, const TuningSpec& t, const DrawSet& draws, int threads,
+                                   bool as_simulate);
 
 }  // namespace ilc::tuner
