@@ -25,15 +25,9 @@ std::string name_from(const std::string& urdf) {
   return n;
 }
 
-// --name as validate() would take it, named as the option.
+// --name as validate() takes a scenario's name, named as the option.
 void check_name(const std::string& name) {
-  Scenario s = paper_scenario();
-  s.name = name;
-  try {
-    validate(s);
-  } catch (const InputError& e) {
-    throw InputError("--name '" + name + "': must be letters, digits, '_', '-', '.' (not first): it names the output folders");
-  }
+  if (!valid_scenario_name(name)) throw InputError("--name '" + name + "': " + kScenarioNameRule);
 }
 
 // Three significant digits: what a console line needs of a torque or a limit.

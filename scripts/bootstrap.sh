@@ -7,21 +7,11 @@ cd "$(dirname "$0")/.."
 job="${1:-demo}"
 case "$job" in demo | test) ;; *) echo "usage: $0 demo|test" >&2; exit 2 ;; esac
 
-packages=(g++ make cmake ninja-build libeigen3-dev libsundials-dev libyaml-cpp-dev libcli11-dev
-          nlohmann-json3-dev zlib1g-dev libboost-test-dev libnlopt-cxx-dev libceres-dev gnuplot-nox liburdfdom-dev
-          libtinyxml2-dev liborocos-kdl-dev libkdl-parser-dev)  # KDL: the independent check of the URDF arms (tests/unit)
+source scripts/packages.sh
+packages=("${ILC_BUILD_PACKAGES[@]}")
 # The tests also check the SciPy peer of bench/peers (its right-hand side against the reference data).
 if [ "$job" = test ]; then packages+=(python3-numpy python3-scipy python3-yaml doxygen); fi
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "installing: ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
-fi
+install_missing "${packages[@]}"
 
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 cmake --build build -j "$(nproc)"

@@ -16,21 +16,9 @@ case "$job" in all | puma560_tuning | verify_report) ;;
 
 packages=(gnuplot-nox fonts-dejavu-core)  # ilc's PNG and SVG plots, and their fonts
 if [ "$job" != puma560_tuning ]; then packages+=(chromium-headless-shell); fi  # the report.html screenshot
-if [ ! -x build/app/ilc ]; then  # what scripts/bootstrap.sh installs to build the toolkit
-  packages+=(g++ make cmake ninja-build libeigen3-dev libsundials-dev libyaml-cpp-dev libcli11-dev
-             nlohmann-json3-dev zlib1g-dev libboost-test-dev libnlopt-cxx-dev libceres-dev liburdfdom-dev
-             libtinyxml2-dev liborocos-kdl-dev libkdl-parser-dev)
-fi
-missing=()
-for p in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if ((${#missing[@]})); then
-  echo "installing: ${missing[*]}"
-  export DEBIAN_FRONTEND=noninteractive
-  apt-get update -qq
-  apt-get install -y -qq --no-install-recommends "${missing[@]}" > /dev/null
-fi
+source scripts/packages.sh
+if [ ! -x build/app/ilc ]; then packages+=("${ILC_BUILD_PACKAGES[@]}"); fi  # to build the toolkit
+install_missing "${packages[@]}"
 
 if [ ! -x build/app/ilc ]; then
   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <streambuf>
 
 #include "field_visitors.hpp"
 #include "ilc/identify/spec_fields.hpp"
@@ -20,7 +21,6 @@ namespace ilc {
 namespace {
 
 using yaml_field::Field;
-using yaml_field::StringViewBuf;
 using yaml_field::Reader;
 using yaml_field::value_of;
 using yaml_field::words;
@@ -93,6 +93,14 @@ void parse_tuning(const Field& f, tuner::TuningSpec& T) {
   Reader::read(f, [&](auto& v) { tuner::fields::describe_tuning(v, T); },
                [&](const std::string&, const Field& ps) { parse_tuned_parameters(ps, T.parameters); });
 }
+
+// An istream over a string without copying it (YAML::Load(std::string) copies into a stringstream).
+struct StringViewBuf : std::streambuf {
+  explicit StringViewBuf(const std::string& s) {
+    char* b = const_cast<char*>(s.data());  // read only: the get area is never written
+    setg(b, b, b + s.size());
+  }
+};
 
 // The text as a YAML tree, its sizes checked first on the event stream (YAML::Load would build
 // every node before any check).

@@ -30,14 +30,6 @@ inline std::string bad_byte(const std::string& s, size_t offset) {
   return "byte " + std::to_string(offset) + " (0x" + hex[c >> 4] + hex[c & 15] + ")";
 }
 
-// An istream over a string without copying it (YAML::Load(std::string) copies into a stringstream).
-struct StringViewBuf : std::streambuf {
-  explicit StringViewBuf(const std::string& s) {
-    char* b = const_cast<char*>(s.data());  // read only: the get area is never written
-    setg(b, b, b + s.size());
-  }
-};
-
 // A YAML node with the dotted path that leads to it, for messages.
 struct Field {
   YAML::Node node;

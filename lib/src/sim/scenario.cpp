@@ -110,6 +110,12 @@ void check_mass_matrix(const Scenario& s) {
 
 }  // namespace
 
+bool valid_scenario_name(const std::string& name) {
+  return !name.empty() && name[0] != '.' &&
+         name.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") ==
+             std::string::npos;
+}
+
 int TimeSpec::num_intervals() const { return static_cast<int>(std::llround(T / grid_step)); }
 
 namespace {
@@ -300,12 +306,8 @@ void validate(const Scenario& s) {
   validate_solver(s.solver, s.time);
   validate_run(s, n, N);
   fields::describe_limits(FieldValidator("limits.", n), s.limits);
-  if (s.name.empty() || s.name.find_first_not_of(
-                            "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.-") !=
-                            std::string::npos ||
-      s.name[0] == '.')
-    throw InputError("scenario: name = '" + s.name +
-                     "': must be letters, digits, '_', '-', '.' (not first): it names the output folder");
+  if (!valid_scenario_name(s.name))
+    throw InputError("scenario: name = '" + s.name + "': " + kScenarioNameRule);
   check_mass_matrix(s);
 }
 

@@ -151,6 +151,13 @@ void validate(const Scenario& s);
 /// \return one sentence per broken assumption; empty when all hold
 std::vector<std::string> broken_assumptions(const Scenario& s);
 
+/// \brief Whether `name` may name a scenario (and so its output folders): letters, digits, '_',
+/// '-' and '.', not first. \param name the name \return true when it may
+bool valid_scenario_name(const std::string& name);
+/// The rule valid_scenario_name() checks, as messages state it.
+inline constexpr const char* kScenarioNameRule =
+    "must be letters, digits, '_', '-', '.' (not first): it names the output folder";
+
 /// \brief The arm a spec describes.
 ///
 /// Throws InputError for a URDF arm without its chain or a custom arm without its model.
